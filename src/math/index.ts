@@ -1,0 +1,27 @@
+/**
+ * The public contract of the rotation math core. Conventions: see ./types.ts.
+ * Pure functions of float64 numbers; every exported function either returns a correct result or throws a RangeError
+ * whose message says, in plain words, what is wrong with the input.
+ */
+
+export * from './types';
+export { arcballPoint, arcballRotation } from './arcball';
+export { DEFAULT_AXIS, axisAngleToMatrix, axisAngleToQuat, matrixToAxisAngle, quatToAxisAngle } from './axisAngle';
+export { eulerToMatrix, eulerToQuat, matrixToEuler, quatToEuler } from './euler';
+export { matMultiply, matTranspose, matVec, matrixToQuat, nearestRotation } from './matrix';
+export {
+  quatAngleBetween,
+  quatCanonical,
+  quatConjugate,
+  quatMultiply,
+  quatNorm,
+  quatNormalize,
+  quatToMatrix,
+} from './quaternion';
+export {
+  axisAngleToRotationVector,
+  quatToRotationVector,
+  rotationVectorToMatrix,
+  rotationVectorToQuat,
+} from './rotationVector';
+export { requireRotation } from './validate';

@@ -1,0 +1,146 @@
+import { norm4, quatCanonical, quatToMatrix } from './quaternion';
+import type { Mat3, Quat, Vec3 } from './types';
+import { requireMat3, requireRotation } from './validate';
+
+/** a · b for row-major 3×3 matrices. Preconditions: finite entries (not checked). */
+export function matMultiply(a: Mat3, b: Mat3): Mat3 {
+  const [a11, a12, a13, a21, a22, a23, a31, a32, a33] = a;
+  const [b11, b12, b13, b21, b22, b23, b31, b32, b33] = b;
+  return [
+    a11 * b11 + a12 * b21 + a13 * b31, a11 * b12 + a12 * b22 + a13 * b32, a11 * b13 + a12 * b23 + a13 * b33,
+    a21 * b11 + a22 * b21 + a23 * b31, a21 * b12 + a22 * b22 + a23 * b32, a21 * b13 + a22 * b23 + a23 * b33,
+    a31 * b11 + a32 * b21 + a33 * b31, a31 * b12 + a32 * b22 + a33 * b32, a31 * b13 + a32 * b23 + a33 * b33,
+  ];
+}
+
+/** mᵀ (also the inverse of a rotation). */
+export function matTranspose(m: Mat3): Mat3 {
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
+}
+
+/** m · v. Preconditions: finite entries (not checked). */
+export function matVec(m: Mat3, v: Vec3): Vec3 {
+  const [x, y, z] = v;
+  return [m[0] * x + m[1] * y + m[2] * z, m[3] * x + m[4] * y + m[5] * z, m[6] * x + m[7] * y + m[8] * z];
+}
+
+/**
+ * Shepperd's method (Shepperd 1978; the seed's rotMat2quat, cases 1–4): divide by the largest of 4w², 4x², 4y², 4z²,
+ * so the result keeps its digits near 0 and near π. Precondition: m is (near) a rotation (not checked).
+ * Returns a unit quaternion in canonical form (w ≥ 0).
+ */
+export function matrixToQuatUnchecked(m: Mat3): Quat {
+  const [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
+  const trace = r11 + r22 + r33;
+  let w: number, x: number, y: number, z: number;
+  if (trace >= r11 && trace >= r22 && trace >= r33) {
+    const s = 2 * Math.sqrt(1 + trace); // 4w
+    w = s / 4;
+    x = (r32 - r23) / s;
+    y = (r13 - r31) / s;
+    z = (r21 - r12) / s;
+  } else if (r11 >= r22 && r11 >= r33) {
+    const s = 2 * Math.sqrt(1 + r11 - r22 - r33); // 4x
+    w = (r32 - r23) / s;
+    x = s / 4;
+    y = (r12 + r21) / s;
+    z = (r13 + r31) / s;
+  } else if (r22 >= r33) {
+    const s = 2 * Math.sqrt(1 - r11 + r22 - r33); // 4y
+    w = (r13 - r31) / s;
+    x = (r12 + r21) / s;
+    y = s / 4;
+    z = (r23 + r32) / s;
+  } else {
+    const s = 2 * Math.sqrt(1 - r11 - r22 + r33); // 4z
+    w = (r21 - r12) / s;
+    x = (r13 + r31) / s;
+    y = (r23 + r32) / s;
+    z = s / 4;
+  }
+  // Exact rotations give ‖q‖ = 1 to within rounding; matrices within the tolerance of one need the division.
+  const n = norm4(w, x, y, z);
+  return quatCanonical([w / n, x / n, y / n, z / n]);
+}
+
+/**
+ * The unit quaternion of the rotation m, with w ≥ 0 (see quatCanonical for w = 0).
+ * Throws RangeError unless m is a rotation (see requireRotation).
+ */
+export function matrixToQuat(m: Mat3): Quat {
+  requireRotation(m);
+  return matrixToQuatUnchecked(m);
+}
+
+/**
+ * The rotation closest to m in the Frobenius norm, for any 9 finite numbers (a reflection gives the nearest proper
+ * rotation). Bar-Itzhack 2000: the unit quaternion maximising trace(R(q)ᵀ·m) is the top eigenvector of a symmetric
+ * 4×4 matrix K (Horn 1987), found here by Jacobi's method. Degenerate case: when the top eigenvalue is repeated
+ * (e.g. m = 0), one of the equally near rotations is returned.
+ */
+export function nearestRotation(m: Mat3): Mat3 {
+  requireMat3(m);
+  const [m11, m12, m13, m21, m22, m23, m31, m32, m33] = m;
+  // Row-major 4×4, symmetric.
+  const k = [
+    m11 + m22 + m33, m32 - m23, m13 - m31, m21 - m12,
+    m32 - m23, m11 - m22 - m33, m21 + m12, m13 + m31,
+    m13 - m31, m21 + m12, -m11 + m22 - m33, m32 + m23,
+    m21 - m12, m13 + m31, m32 + m23, -m11 - m22 + m33,
+  ];
+  const { eigenvalues, eigenvectors } = symmetricEigen4(k);
+  let best = 0;
+  for (let i = 1; i < 4; i++) if (eigenvalues[i]! > eigenvalues[best]!) best = i;
+  const q: Quat = [eigenvectors[best]!, eigenvectors[4 + best]!, eigenvectors[8 + best]!, eigenvectors[12 + best]!];
+  return quatToMatrix(q);
+}
+
+/**
+ * Cyclic Jacobi eigenvalue method for a symmetric 4×4 matrix (row-major).
+ * Returns the eigenvalues and the eigenvectors as the columns of a row-major 4×4.
+ */
+function symmetricEigen4(input: readonly number[]): { eigenvalues: number[]; eigenvectors: number[] } {
+  const a = input.slice();
+  const v = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  for (let sweep = 0; sweep < 50; sweep++) {
+    let off = 0;
+    for (let p = 0; p < 3; p++) for (let q = p + 1; q < 4; q++) off += a[4 * p + q]! ** 2;
+    if (off === 0) break;
+    for (let p = 0; p < 3; p++) {
+      for (let q = p + 1; q < 4; q++) {
+        const apq = a[4 * p + q]!;
+        if (apq === 0) continue;
+        const app = a[5 * p]!;
+        const aqq = a[5 * q]!;
+        const tau = (aqq - app) / (2 * apq);
+        const t = (tau >= 0 ? 1 : -1) / (Math.abs(tau) + Math.sqrt(1 + tau * tau));
+        const c = 1 / Math.sqrt(1 + t * t);
+        const s = t * c;
+        for (let r = 0; r < 4; r++) {
+          // A ← Jᵀ A J, columns then rows.
+          const arp = a[4 * r + p]!;
+          const arq = a[4 * r + q]!;
+          a[4 * r + p] = c * arp - s * arq;
+          a[4 * r + q] = s * arp + c * arq;
+        }
+        for (let r = 0; r < 4; r++) {
+          const apr = a[4 * p + r]!;
+          const aqr = a[4 * q + r]!;
+          a[4 * p + r] = c * apr - s * aqr;
+          a[4 * q + r] = s * apr + c * aqr;
+        }
+        for (let r = 0; r < 4; r++) {
+          const vrp = v[4 * r + p]!;
+          const vrq = v[4 * r + q]!;
+          v[4 * r + p] = c * vrp - s * vrq;
+          v[4 * r + q] = s * vrp + c * vrq;
+        }
+      }
+    }
+    // Stop once what is left off the diagonal is below rounding of the diagonal.
+    let diag = 0;
+    for (let i = 0; i < 4; i++) diag += a[5 * i]! ** 2;
+    if (off <= 1e-34 * diag) break;
+  }
+  return { eigenvalues: [a[0]!, a[5]!, a[10]!, a[15]!], eigenvectors: v };
+}

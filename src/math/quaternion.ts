@@ -1,0 +1,116 @@
+import type { Mat3, Quat } from './types';
+import { requireQuat } from './validate';
+
+/**
+ * Euclidean length of the 4 numbers, without overflow or underflow for any finite input.
+ * Precondition: finite components (not checked: callers validate).
+ */
+export function norm4(w: number, x: number, y: number, z: number): number {
+  const sumSquares = w * w + x * x + y * y + z * z;
+  // Fast path; outside it squares over- or underflow, so scale by the largest component first.
+  if (sumSquares > 1e-290 && sumSquares < 1e290) return Math.sqrt(sumSquares);
+  const scale = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+  if (scale === 0) return 0;
+  const a = w / scale;
+  const b = x / scale;
+  const c = y / scale;
+  const d = z / scale;
+  return scale * Math.sqrt(a * a + b * b + c * c + d * d);
+}
+
+/** ‖q‖. Throws RangeError on a non-finite component. */
+export function quatNorm(q: Quat): number {
+  requireQuat(q);
+  return norm4(q[0], q[1], q[2], q[3]);
+}
+
+export function zeroQuatError(): RangeError {
+  return new RangeError(
+    'The quaternion is zero (all four components are 0): it has no direction, so it describes no rotation. Make at least one component non-zero.',
+  );
+}
+
+/** q / ‖q‖. Throws RangeError on a non-finite component or on the zero quaternion. */
+export function quatNormalize(q: Quat): Quat {
+  const n = quatNorm(q);
+  if (n === 0) throw zeroQuatError();
+  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+}
+
+/**
+ * The representative of ±q with w > 0; when w = 0 (a half turn), the first non-zero of x, y, z is made positive.
+ * Precondition: finite q (not checked).
+ */
+export function quatCanonical(q: Quat): Quat {
+  const [w, x, y, z] = q;
+  const flip = w !== 0 ? w < 0 : x !== 0 ? x < 0 : y !== 0 ? y < 0 : z < 0;
+  // `+ 0` turns −0 into 0, so equal rotations print the same.
+  return flip ? [-w + 0, -x + 0, -y + 0, -z + 0] : [w + 0, x + 0, y + 0, z + 0];
+}
+
+/** q*, the inverse rotation of a unit q. */
+export function quatConjugate(q: Quat): Quat {
+  requireQuat(q);
+  return [q[0], -q[1], -q[2], -q[3]];
+}
+
+/**
+ * Hamilton product a ⊗ b: the rotation b followed by a, so quatToMatrix(a ⊗ b) = quatToMatrix(a) · quatToMatrix(b).
+ * Seed: q∘p = (q0·p0 − q·p, q0·p + p0·q + q × p). Not normalized.
+ */
+export function quatMultiply(a: Quat, b: Quat): Quat {
+  requireQuat(a, 'The first quaternion');
+  requireQuat(b, 'The second quaternion');
+  const [aw, ax, ay, az] = a;
+  const [bw, bx, by, bz] = b;
+  return [
+    aw * bw - ax * bx - ay * by - az * bz,
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+  ];
+}
+
+/**
+ * The rotation matrix of q / ‖q‖ (the seed's quat2RotMat, with 2/‖q‖² in place of 2 so any non-zero q works).
+ * Throws RangeError on a non-finite component or on the zero quaternion.
+ */
+export function quatToMatrix(q: Quat): Mat3 {
+  requireQuat(q);
+  let [w, x, y, z] = q;
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    const n = norm4(w, x, y, z);
+    if (n === 0) throw zeroQuatError();
+    w /= n;
+    x /= n;
+    y /= n;
+    z /= n;
+    n2 = w * w + x * x + y * y + z * z;
+  }
+  const s = 2 / n2;
+  const xx = x * x, yy = y * y, zz = z * z;
+  const xy = x * y, xz = x * z, yz = y * z;
+  const wx = w * x, wy = w * y, wz = w * z;
+  return [
+    1 - s * (yy + zz), s * (xy - wz), s * (xz + wy),
+    s * (xy + wz), 1 - s * (xx + zz), s * (yz - wx),
+    s * (xz - wy), s * (yz + wx), 1 - s * (xx + yy),
+  ];
+}
+
+/**
+ * Angle in [0, π] of the rotation that takes a to b (the geodesic distance), treating q and −q as equal.
+ * Uses atan2 of the sine and cosine parts, so tiny and near-π distances keep their digits.
+ * Preconditions: non-zero, finite a and b (not checked); they need not be unit.
+ */
+export function quatAngleBetween(a: Quat, b: Quat): number {
+  const [aw, ax, ay, az] = a;
+  const [bw, bx, by, bz] = b;
+  // a* ⊗ b
+  const w = aw * bw + ax * bx + ay * by + az * bz;
+  const x = aw * bx - ax * bw - ay * bz + az * by;
+  const y = aw * by + ax * bz - ay * bw - az * bx;
+  const z = aw * bz - ax * by + ay * bx - az * bw;
+  return 2 * Math.atan2(norm4(0, x, y, z), Math.abs(w));
+}

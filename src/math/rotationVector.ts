@@ -1,0 +1,40 @@
+import { axisLength, quatToAxisAngle } from './axisAngle';
+import { norm4, quatToMatrix } from './quaternion';
+import { IDENTITY_QUAT, type Mat3, type Quat, type Vec3 } from './types';
+import { requireVec3 } from './validate';
+
+/**
+ * (cos(θ/2), sin(θ/2)/θ · v) with θ = ‖v‖; sin(θ/2)/θ is computed as it stands, which is exact to rounding for any θ > 0
+ * (it tends to 1/2), so no series is needed near 0. The zero vector is the identity. Any length: 10 or 30 rad work
+ * (more than one turn).
+ */
+export function rotationVectorToQuat(v: Vec3): Quat {
+  requireVec3(v, 'The rotation vector');
+  const [x, y, z] = v;
+  const angle = norm4(0, x, y, z);
+  if (angle === 0) return IDENTITY_QUAT;
+  const k = Math.sin(angle / 2) / angle;
+  return [Math.cos(angle / 2), k * x, k * y, k * z];
+}
+
+/** The seed's V2rotMat: the rotation by ‖v‖ radians about v. The zero vector gives the identity. */
+export function rotationVectorToMatrix(v: Vec3): Mat3 {
+  return quatToMatrix(rotationVectorToQuat(v));
+}
+
+/**
+ * The seed's Eaa2V: angle · axis/‖axis‖ (the angle is kept as given, not reduced to [0, π]).
+ * A zero axis is allowed only with angle 0 (giving the zero vector); otherwise it throws RangeError.
+ */
+export function axisAngleToRotationVector(axis: Vec3, angle: number): Vec3 {
+  const n = axisLength(axis, angle);
+  if (n === 0) return [0, 0, 0];
+  const k = angle / n;
+  return [k * axis[0], k * axis[1], k * axis[2]];
+}
+
+/** The shortest rotation vector of q: length in [0, π]; the identity gives (0, 0, 0). */
+export function quatToRotationVector(q: Quat): Vec3 {
+  const { axis, angle } = quatToAxisAngle(q);
+  return [axis[0] * angle, axis[1] * angle, axis[2] * angle];
+}
