@@ -13,6 +13,16 @@ export function arcballPoint(x: number, y: number, r: number): Vec3 {
   requireFinite(y, 'The arcball y');
   requireFinite(r, 'The arcball radius');
   if (!(r > 0)) throw new RangeError(`The arcball radius must be positive, but it is ${r}.`);
+  if (!(r > 1e-100 && r < 1e100)) {
+    // r² would over- or underflow; the point scales with (x, y, r), so work in units of the largest.
+    const s = Math.max(Math.abs(x), Math.abs(y), r);
+    const [px, py, pz] = holroydPoint(x / s, y / s, r / s);
+    return [px * s, py * s, pz * s];
+  }
+  return holroydPoint(x, y, r);
+}
+
+function holroydPoint(x: number, y: number, r: number): Vec3 {
   const d2 = x * x + y * y;
   const r2 = r * r;
   if (d2 < r2 / 2) return [x, y, Math.sqrt(r2 - d2)];
@@ -32,10 +42,13 @@ export function arcballPoint(x: number, y: number, r: number): Vec3 {
 export function arcballRotation(m0: Vec3, m1: Vec3): Quat {
   requireVec3(m0, 'The arcball start point');
   requireVec3(m1, 'The arcball end point');
-  const [ax, ay, az] = m0;
-  const [bx, by, bz] = m1;
+  const n0 = norm4(0, m0[0], m0[1], m0[2]);
+  const n1 = norm4(0, m1[0], m1[1], m1[2]);
+  if (n0 === 0 || n1 === 0) throw new RangeError('An arcball point is (0, 0, 0), which has no direction.');
+  // Unit first: for far-from-unit points the products below would over- or underflow.
+  const ax = m0[0] / n0, ay = m0[1] / n0, az = m0[2] / n0;
+  const bx = m1[0] / n1, by = m1[1] / n1, bz = m1[2] / n1;
   const lengths = norm4(0, ax, ay, az) * norm4(0, bx, by, bz);
-  if (lengths === 0) throw new RangeError('An arcball point is (0, 0, 0), which has no direction.');
   const dot = ax * bx + ay * by + az * bz;
   const cx = ay * bz - az * by;
   const cy = az * bx - ax * bz;

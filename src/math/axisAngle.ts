@@ -29,8 +29,9 @@ export function axisLength(axis: Vec3, angle: number): number {
 export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
   const n = axisLength(axis, angle);
   if (n === 0) return IDENTITY_QUAT;
-  const k = Math.sin(angle / 2) / n;
-  return [Math.cos(angle / 2), k * axis[0], k * axis[1], k * axis[2]];
+  // axis / n first: sin / n would overflow for a tiny (subnormal) axis.
+  const s = Math.sin(angle / 2);
+  return [Math.cos(angle / 2), (axis[0] / n) * s, (axis[1] / n) * s, (axis[2] / n) * s];
 }
 
 /**

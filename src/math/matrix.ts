@@ -80,7 +80,11 @@ export function matrixToQuat(m: Mat3): Quat {
  */
 export function nearestRotation(m: Mat3): Mat3 {
   requireMat3(m);
-  const [m11, m12, m13, m21, m22, m23, m31, m32, m33] = m;
+  // The nearest rotation does not change when m is scaled by a positive number; far from 1, scale by the largest
+  // entry, or the squares in the eigenvalue iteration over- or underflow (and for tiny m it would not start).
+  const largest = Math.max(...m.map(Math.abs));
+  const keep = largest === 0 || (largest > 1e-100 && largest < 1e100);
+  const [m11, m12, m13, m21, m22, m23, m31, m32, m33] = keep ? m : (m.map((e) => e / largest) as unknown as Mat3);
   // Row-major 4×4, symmetric.
   const k = [
     m11 + m22 + m33, m32 - m23, m13 - m31, m21 - m12,

@@ -30,10 +30,20 @@ export function zeroQuatError(): RangeError {
   );
 }
 
-/** q / ‖q‖. Throws RangeError on a non-finite component or on the zero quaternion. */
+function quatNormalizeUnchecked(q: Quat): Quat {
+  const n = norm4(q[0], q[1], q[2], q[3]);
+  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+}
+
+/**
+ * q / ‖q‖. Throws RangeError on a non-finite component or on the zero quaternion.
+ * A q that is already unit to rounding (|‖q‖ − 1| ≤ 2ε) is returned as it is: normalizing is idempotent, so a unit
+ * quaternion written out and read back keeps its exact bits.
+ */
 export function quatNormalize(q: Quat): Quat {
   const n = quatNorm(q);
   if (n === 0) throw zeroQuatError();
+  if (Math.abs(n - 1) <= 2 * Number.EPSILON) return q;
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 
@@ -105,8 +115,9 @@ export function quatToMatrix(q: Quat): Mat3 {
  * Preconditions: non-zero, finite a and b (not checked); they need not be unit.
  */
 export function quatAngleBetween(a: Quat, b: Quat): number {
-  const [aw, ax, ay, az] = a;
-  const [bw, bx, by, bz] = b;
+  // Unit first: the products below would over- or underflow for far-from-unit a and b.
+  const [aw, ax, ay, az] = quatNormalizeUnchecked(a);
+  const [bw, bx, by, bz] = quatNormalizeUnchecked(b);
   // a* ⊗ b
   const w = aw * bw + ax * bx + ay * by + az * bz;
   const x = aw * bx - ax * bw - ay * bz + az * by;

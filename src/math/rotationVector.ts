@@ -29,8 +29,8 @@ export function rotationVectorToMatrix(v: Vec3): Mat3 {
 export function axisAngleToRotationVector(axis: Vec3, angle: number): Vec3 {
   const n = axisLength(axis, angle);
   if (n === 0) return [0, 0, 0];
-  const k = angle / n;
-  return [k * axis[0], k * axis[1], k * axis[2]];
+  // axis / n first: angle / n would overflow for a tiny (subnormal) axis.
+  return [(axis[0] / n) * angle, (axis[1] / n) * angle, (axis[2] / n) * angle];
 }
 
 /** The shortest rotation vector of q: length in [0, π]; the identity gives (0, 0, 0). */
