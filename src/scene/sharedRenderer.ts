@@ -94,3 +94,8 @@ export function holdSharedRenderer(redraw: () => void): SharedRendererHandle {
     },
   };
 }
+
+/** How many views hold the shared renderer now (0: no WebGL context exists). For tests and diagnostics. */
+export function sharedRendererHolderCount(): number {
+  return shared?.holders.size ?? 0;
+}

@@ -50,18 +50,25 @@ export function parseFragment(hash: string): FragmentResult {
   const separator = text.indexOf('=');
   const key = separator < 0 ? text : text.slice(0, separator);
   const id = Object.hasOwn(KEYS, key) ? KEYS[key] : undefined;
-  const representation = REPRESENTATIONS.find((r) => r.id === id);
-  if (!representation || separator < 0) {
+  if (!id || separator < 0) {
     return {
       kind: 'error',
       message: `The link's rotation must start with one of ${Object.keys(KEYS).map((k) => `#${k}=`).join(', ')}.`,
     };
   }
   try {
-    const values = parseNumberList(text.slice(separator + 1), representation.fields.length, `#${key}=`);
-    return { kind: 'rotation', rotation: representation.read(values, 'deg') };
+    return { kind: 'rotation', rotation: parseRotation(id, text.slice(separator + 1), `#${key}=`) };
   } catch (error) {
     if (!(error instanceof RangeError)) throw error;
     return { kind: 'error', message: error.message };
   }
+}
+
+/**
+ * "1,0,0,0" in the representation's field order and conventions (angles in degrees) → the rotation.
+ * Throws RangeError naming `what` (e.g. "#q=" or "The quaternion attribute").
+ */
+export function parseRotation(id: Representation['id'], text: string, what: string): Quat {
+  const representation = REPRESENTATIONS.find((r) => r.id === id)!;
+  return representation.read(parseNumberList(text, representation.fields.length, what), 'deg');
 }
