@@ -32,5 +32,5 @@ if (embed) {
   fullView.hidden = false;
   connectFullViewLink(fullView, store);
 } else {
-  connectCopyLink(byId<HTMLButtonElement>('copy-link'), byId('copy-status'));
+  connectCopyLink(byId<HTMLButtonElement>('copy-link'), byId('copy-status'), store);
 }

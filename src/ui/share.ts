@@ -11,8 +11,21 @@ export interface UrlStateOptions {
   readonly notice: HTMLElement;
 }
 
+/** Browsers throttle (Chrome) or refuse (Safari) more than ~100 history updates in a few seconds; a drag makes more. */
+const URL_UPDATE_INTERVAL_MS = 250;
+
 export function connectUrlState(store: RotationStore, { notice }: UrlStateOptions): () => void {
   const controller = new AbortController();
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const writeHash = () => {
+    timer = undefined;
+    const hash = formatFragment(store.get());
+    if (location.hash !== hash) history.replaceState(history.state, '', hash);
+  };
+  // At most one update per interval, and always the latest rotation at its end.
+  const scheduleWrite = () => {
+    timer ??= setTimeout(writeHash, URL_UPDATE_INTERVAL_MS);
+  };
   const applyHash = () => {
     const result = parseFragment(location.hash);
     notice.hidden = result.kind !== 'error';
@@ -22,28 +35,34 @@ export function connectUrlState(store: RotationStore, { notice }: UrlStateOption
       store.set(result.rotation);
     }
     // Also rewrites a fragment in another form (or a refused one) as #q=…
+    clearTimeout(timer);
     writeHash();
   };
-  const writeHash = () => {
-    const hash = formatFragment(store.get());
-    if (location.hash !== hash) history.replaceState(history.state, '', hash);
-  };
   applyHash();
-  const unsubscribe = store.listen(writeHash);
+  const unsubscribe = store.listen(scheduleWrite);
   window.addEventListener('hashchange', applyHash, { signal: controller.signal });
   return () => {
     unsubscribe();
     controller.abort();
+    clearTimeout(timer);
   };
 }
 
-/** The "Copy link" button: copies location.href and says in `status` whether it worked. */
-export function connectCopyLink(button: HTMLButtonElement, status: HTMLElement): () => void {
+/** The link to this page at the store's rotation (not location.href, which may lag by an update interval). */
+export function linkTo(store: RotationStore, { keepQuery }: { keepQuery: boolean }): string {
+  const url = new URL(location.href);
+  if (!keepQuery) url.search = '';
+  url.hash = formatFragment(store.get());
+  return url.href;
+}
+
+/** The "Copy link" button: copies the link to the current rotation and says in `status` whether it worked. */
+export function connectCopyLink(button: HTMLButtonElement, status: HTMLElement, store: RotationStore): () => void {
   const controller = new AbortController();
   button.addEventListener(
     'click',
     () => {
-      const link = location.href;
+      const link = linkTo(store, { keepQuery: true });
       navigator.clipboard.writeText(link).then(
         () => {
           status.textContent = 'Link copied: it opens this exact rotation.';
@@ -60,10 +79,7 @@ export function connectCopyLink(button: HTMLButtonElement, status: HTMLElement):
 
 /** Keeps `link` pointing at the full app (no ?embed, no ?readonly) at the current rotation. */
 export function connectFullViewLink(link: HTMLAnchorElement, store: RotationStore): () => void {
-  return store.subscribe((q) => {
-    const url = new URL(location.href);
-    url.search = '';
-    url.hash = formatFragment(q);
-    link.href = url.href;
+  return store.subscribe(() => {
+    link.href = linkTo(store, { keepQuery: false });
   });
 }
