@@ -42,13 +42,21 @@ function holroydPoint(x: number, y: number, r: number): Vec3 {
 export function arcballRotation(m0: Vec3, m1: Vec3): Quat {
   requireVec3(m0, 'The arcball start point');
   requireVec3(m1, 'The arcball end point');
-  const n0 = norm4(0, m0[0], m0[1], m0[2]);
-  const n1 = norm4(0, m1[0], m1[1], m1[2]);
-  if (n0 === 0 || n1 === 0) throw new RangeError('An arcball point is (0, 0, 0), which has no direction.');
-  // Unit first: for far-from-unit points the products below would over- or underflow.
-  const ax = m0[0] / n0, ay = m0[1] / n0, az = m0[2] / n0;
-  const bx = m1[0] / n1, by = m1[1] / n1, bz = m1[2] / n1;
-  const lengths = norm4(0, ax, ay, az) * norm4(0, bx, by, bz);
+  let ax = m0[0], ay = m0[1], az = m0[2];
+  let bx = m1[0], by = m1[1], bz = m1[2];
+  let a2 = ax * ax + ay * ay + az * az;
+  let b2 = bx * bx + by * by + bz * bz;
+  if (!(a2 > 1e-140 && a2 < 1e140 && b2 > 1e-140 && b2 < 1e140)) {
+    // Far from unit length, the products below would over- or underflow: make both unit first.
+    const n0 = norm4(0, ax, ay, az);
+    const n1 = norm4(0, bx, by, bz);
+    if (n0 === 0 || n1 === 0) throw new RangeError('An arcball point is (0, 0, 0), which has no direction.');
+    ax /= n0; ay /= n0; az /= n0;
+    bx /= n1; by /= n1; bz /= n1;
+    a2 = ax * ax + ay * ay + az * az;
+    b2 = bx * bx + by * by + bz * bz;
+  }
+  const lengths = Math.sqrt(a2 * b2); // ‖m0‖‖m1‖
   const dot = ax * bx + ay * by + az * bz;
   const cx = ay * bz - az * by;
   const cy = az * bx - ax * bz;

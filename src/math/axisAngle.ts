@@ -1,6 +1,6 @@
 import { matrixToQuat } from './matrix';
-import { norm4, quatCanonical, quatToMatrix, zeroQuatError } from './quaternion';
-import { IDENTITY_QUAT, type AxisAngle, type Mat3, type Quat, type Vec3 } from './types';
+import { norm4, quatCanonical, quatComponentsToMatrix, zeroQuatError } from './quaternion';
+import { IDENTITY_MAT3, IDENTITY_QUAT, type AxisAngle, type Mat3, type Quat, type Vec3 } from './types';
 import { requireFinite, requireQuat, requireVec3 } from './validate';
 
 /** The axis used where every axis is right: the identity (angle 0). */
@@ -29,9 +29,8 @@ export function axisLength(axis: Vec3, angle: number): number {
 export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
   const n = axisLength(axis, angle);
   if (n === 0) return IDENTITY_QUAT;
-  // axis / n first: sin / n would overflow for a tiny (subnormal) axis.
-  const s = Math.sin(angle / 2);
-  return [Math.cos(angle / 2), (axis[0] / n) * s, (axis[1] / n) * s, (axis[2] / n) * s];
+  const k = Math.sin(angle / 2) / n;
+  return [Math.cos(angle / 2), k * axis[0], k * axis[1], k * axis[2]];
 }
 
 /**
@@ -39,7 +38,10 @@ export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
  * 1 − cos(angle) losing digits at small angles. The axis is normalized; see axisAngleToQuat for the zero axis.
  */
 export function axisAngleToMatrix(axis: Vec3, angle: number): Mat3 {
-  return quatToMatrix(axisAngleToQuat(axis, angle));
+  const n = axisLength(axis, angle);
+  if (n === 0) return IDENTITY_MAT3;
+  const k = Math.sin(angle / 2) / n;
+  return quatComponentsToMatrix(Math.cos(angle / 2), k * axis[0], k * axis[1], k * axis[2]);
 }
 
 /**
@@ -50,11 +52,14 @@ export function axisAngleToMatrix(axis: Vec3, angle: number): Mat3 {
 export function quatToAxisAngle(q: Quat): AxisAngle {
   requireQuat(q);
   const [w, x, y, z] = quatCanonical(q);
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
+  return canonicalQuatToAxisAngle(w, x, y, z);
+}
+
+/** quatToAxisAngle for a finite, non-zero, canonical (w ≥ 0) quaternion, not checked. */
+function canonicalQuatToAxisAngle(w: number, x: number, y: number, z: number): AxisAngle {
   const sinPart = norm4(0, x, y, z);
-  if (sinPart === 0) {
-    if (w === 0) throw zeroQuatError();
-    return { axis: DEFAULT_AXIS, angle: 0 };
-  }
+  if (sinPart === 0) return { axis: DEFAULT_AXIS, angle: 0 };
   return { axis: [x / sinPart, y / sinPart, z / sinPart], angle: 2 * Math.atan2(sinPart, w) };
 }
 
@@ -63,5 +68,6 @@ export function quatToAxisAngle(q: Quat): AxisAngle {
  * part of m (through Shepperd's method), not the vanishing skew part. Throws RangeError unless m is a rotation.
  */
 export function matrixToAxisAngle(m: Mat3): AxisAngle {
-  return quatToAxisAngle(matrixToQuat(m));
+  const q = matrixToQuat(m);
+  return canonicalQuatToAxisAngle(q[0], q[1], q[2], q[3]);
 }

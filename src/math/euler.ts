@@ -61,7 +61,7 @@ export function matrixToEuler(m: Mat3): EulerSolutions {
 }
 
 function matrixToEulerUnchecked(m: Mat3): EulerSolutions {
-  const [, r12, r13, , r22, r23, r31, r32, r33] = m;
+  const r12 = m[1], r13 = m[2], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
   const cosTheta = Math.sqrt(r32 * r32 + r33 * r33);
   let phi = 0, sinPhi = 0, cosPhi = 1;
   if (cosTheta > COS_THETA_NOISE) {

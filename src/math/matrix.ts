@@ -1,4 +1,4 @@
-import { norm4, quatCanonical, quatToMatrix } from './quaternion';
+import { canonicalUnitQuat, quatToMatrix } from './quaternion';
 import type { Mat3, Quat, Vec3 } from './types';
 import { requireMat3, requireRotation } from './validate';
 
@@ -30,7 +30,7 @@ export function matVec(m: Mat3, v: Vec3): Vec3 {
  * Returns a unit quaternion in canonical form (w ≥ 0).
  */
 export function matrixToQuatUnchecked(m: Mat3): Quat {
-  const [r11, r12, r13, r21, r22, r23, r31, r32, r33] = m;
+  const r11 = m[0], r12 = m[1], r13 = m[2], r21 = m[3], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
   const trace = r11 + r22 + r33;
   let w: number, x: number, y: number, z: number;
   if (trace >= r11 && trace >= r22 && trace >= r33) {
@@ -59,8 +59,7 @@ export function matrixToQuatUnchecked(m: Mat3): Quat {
     z = s / 4;
   }
   // Exact rotations give ‖q‖ = 1 to within rounding; matrices within the tolerance of one need the division.
-  const n = norm4(w, x, y, z);
-  return quatCanonical([w / n, x / n, y / n, z / n]);
+  return canonicalUnitQuat(w, x, y, z);
 }
 
 /**

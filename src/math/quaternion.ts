@@ -1,6 +1,8 @@
 import type { Mat3, Quat } from './types';
 import { requireQuat } from './validate';
 
+// Components are read by index, not destructured: on the V8 of Node 20, destructuring costs more than the arithmetic.
+
 /**
  * Euclidean length of the 4 numbers, without overflow or underflow for any finite input.
  * Precondition: finite components (not checked: callers validate).
@@ -30,11 +32,6 @@ export function zeroQuatError(): RangeError {
   );
 }
 
-function quatNormalizeUnchecked(q: Quat): Quat {
-  const n = norm4(q[0], q[1], q[2], q[3]);
-  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-}
-
 /**
  * q / ‖q‖. Throws RangeError on a non-finite component or on the zero quaternion.
  * A q that is already unit to rounding (|‖q‖ − 1| ≤ 2ε) is returned as it is: normalizing is idempotent, so a unit
@@ -47,15 +44,25 @@ export function quatNormalize(q: Quat): Quat {
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 
+/** Whether −q is the canonical one of ±q: w < 0, or w = 0 and the first non-zero of x, y, z is negative. */
+function isFlipped(w: number, x: number, y: number, z: number): boolean {
+  return w !== 0 ? w < 0 : x !== 0 ? x < 0 : y !== 0 ? y < 0 : z < 0;
+}
+
 /**
  * The representative of ±q with w > 0; when w = 0 (a half turn), the first non-zero of x, y, z is made positive.
  * Precondition: finite q (not checked).
  */
 export function quatCanonical(q: Quat): Quat {
-  const [w, x, y, z] = q;
-  const flip = w !== 0 ? w < 0 : x !== 0 ? x < 0 : y !== 0 ? y < 0 : z < 0;
+  const w = q[0], x = q[1], y = q[2], z = q[3];
   // `+ 0` turns −0 into 0, so equal rotations print the same.
-  return flip ? [-w + 0, -x + 0, -y + 0, -z + 0] : [w + 0, x + 0, y + 0, z + 0];
+  return isFlipped(w, x, y, z) ? [-w + 0, -x + 0, -y + 0, -z + 0] : [w + 0, x + 0, y + 0, z + 0];
+}
+
+/** (w, x, y, z) / ‖(w, x, y, z)‖ in canonical form. Precondition: finite, not all 0 (not checked). */
+export function canonicalUnitQuat(w: number, x: number, y: number, z: number): Quat {
+  const n = isFlipped(w, x, y, z) ? -norm4(w, x, y, z) : norm4(w, x, y, z);
+  return [w / n + 0, x / n + 0, y / n + 0, z / n + 0];
 }
 
 /** q*, the inverse rotation of a unit q. */
@@ -71,8 +78,8 @@ export function quatConjugate(q: Quat): Quat {
 export function quatMultiply(a: Quat, b: Quat): Quat {
   requireQuat(a, 'The first quaternion');
   requireQuat(b, 'The second quaternion');
-  const [aw, ax, ay, az] = a;
-  const [bw, bx, by, bz] = b;
+  const aw = a[0], ax = a[1], ay = a[2], az = a[3];
+  const bw = b[0], bx = b[1], by = b[2], bz = b[3];
   return [
     aw * bw - ax * bx - ay * by - az * bz,
     aw * bx + ax * bw + ay * bz - az * by,
@@ -87,7 +94,11 @@ export function quatMultiply(a: Quat, b: Quat): Quat {
  */
 export function quatToMatrix(q: Quat): Mat3 {
   requireQuat(q);
-  let [w, x, y, z] = q;
+  return quatComponentsToMatrix(q[0], q[1], q[2], q[3]);
+}
+
+/** quatToMatrix for components already checked to be finite; throws RangeError if all are 0. */
+export function quatComponentsToMatrix(w: number, x: number, y: number, z: number): Mat3 {
   let n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-290 && n2 < 1e290)) {
     const n = norm4(w, x, y, z);
@@ -99,13 +110,14 @@ export function quatToMatrix(q: Quat): Mat3 {
     n2 = w * w + x * x + y * y + z * z;
   }
   const s = 2 / n2;
-  const xx = x * x, yy = y * y, zz = z * z;
-  const xy = x * y, xz = x * z, yz = y * z;
-  const wx = w * x, wy = w * y, wz = w * z;
+  const xs = x * s, ys = y * s, zs = z * s;
+  const xx = x * xs, yy = y * ys, zz = z * zs;
+  const xy = x * ys, xz = x * zs, yz = y * zs;
+  const wx = w * xs, wy = w * ys, wz = w * zs;
   return [
-    1 - s * (yy + zz), s * (xy - wz), s * (xz + wy),
-    s * (xy + wz), 1 - s * (xx + zz), s * (yz - wx),
-    s * (xz - wy), s * (yz + wx), 1 - s * (xx + yy),
+    1 - (yy + zz), xy - wz, xz + wy,
+    xy + wz, 1 - (xx + zz), yz - wx,
+    xz - wy, yz + wx, 1 - (xx + yy),
   ];
 }
 
@@ -115,9 +127,8 @@ export function quatToMatrix(q: Quat): Mat3 {
  * Preconditions: non-zero, finite a and b (not checked); they need not be unit.
  */
 export function quatAngleBetween(a: Quat, b: Quat): number {
-  // Unit first: the products below would over- or underflow for far-from-unit a and b.
-  const [aw, ax, ay, az] = quatNormalizeUnchecked(a);
-  const [bw, bx, by, bz] = quatNormalizeUnchecked(b);
+  const aw = a[0], ax = a[1], ay = a[2], az = a[3];
+  const bw = b[0], bx = b[1], by = b[2], bz = b[3];
   // a* ⊗ b
   const w = aw * bw + ax * bx + ay * by + az * bz;
   const x = aw * bx - ax * bw - ay * bz + az * by;

@@ -1,6 +1,6 @@
 import { axisLength, quatToAxisAngle } from './axisAngle';
-import { norm4, quatToMatrix } from './quaternion';
-import { IDENTITY_QUAT, type Mat3, type Quat, type Vec3 } from './types';
+import { norm4, quatComponentsToMatrix } from './quaternion';
+import { IDENTITY_MAT3, IDENTITY_QUAT, type Mat3, type Quat, type Vec3 } from './types';
 import { requireVec3 } from './validate';
 
 /**
@@ -10,7 +10,7 @@ import { requireVec3 } from './validate';
  */
 export function rotationVectorToQuat(v: Vec3): Quat {
   requireVec3(v, 'The rotation vector');
-  const [x, y, z] = v;
+  const x = v[0], y = v[1], z = v[2];
   const angle = norm4(0, x, y, z);
   if (angle === 0) return IDENTITY_QUAT;
   const k = Math.sin(angle / 2) / angle;
@@ -19,7 +19,12 @@ export function rotationVectorToQuat(v: Vec3): Quat {
 
 /** The seed's V2rotMat: the rotation by ‖v‖ radians about v. The zero vector gives the identity. */
 export function rotationVectorToMatrix(v: Vec3): Mat3 {
-  return quatToMatrix(rotationVectorToQuat(v));
+  requireVec3(v, 'The rotation vector');
+  const x = v[0], y = v[1], z = v[2];
+  const angle = norm4(0, x, y, z);
+  if (angle === 0) return IDENTITY_MAT3;
+  const k = Math.sin(angle / 2) / angle;
+  return quatComponentsToMatrix(Math.cos(angle / 2), k * x, k * y, k * z);
 }
 
 /**
