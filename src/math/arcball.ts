@@ -1,4 +1,4 @@
-import { norm4 } from './quaternion';
+import { norm4 } from './vector';
 import type { Quat, Vec3 } from './types';
 import { requireFinite, requireVec3 } from './validate';
 

@@ -1,5 +1,6 @@
 import { matrixToQuat } from './matrix';
-import { norm4, quatCanonical, quatComponentsToMatrix, zeroQuatError } from './quaternion';
+import { quatCanonical, quatComponentsToMatrix, zeroQuatError } from './quaternion';
+import { norm4, unit4 } from './vector';
 import { IDENTITY_MAT3, IDENTITY_QUAT, type AxisAngle, type Mat3, type Quat, type Vec3 } from './types';
 import { requireFinite, requireQuat, requireVec3 } from './validate';
 
@@ -7,19 +8,20 @@ import { requireFinite, requireQuat, requireVec3 } from './validate';
 export const DEFAULT_AXIS: Vec3 = [1, 0, 0];
 
 /**
- * ‖axis‖, after checking that axis and angle are finite. Throws RangeError for a zero axis with a non-zero angle;
- * returns 0 only for the zero axis with angle 0, which every caller treats as the identity.
+ * The unit axis, as [0, ux, uy, uz], after checking that axis and angle are finite. Returns undefined for the zero
+ * axis with angle 0 (every caller treats it as the identity); throws RangeError for a zero axis with another angle.
  */
-export function axisLength(axis: Vec3, angle: number): number {
+export function unitAxis(axis: Vec3, angle: number): readonly [0, number, number, number] | undefined {
   requireVec3(axis, 'The axis');
   requireFinite(angle, 'The angle');
-  const n = norm4(0, axis[0], axis[1], axis[2]);
-  if (n === 0 && angle !== 0) {
+  const x = axis[0], y = axis[1], z = axis[2];
+  if (x === 0 && y === 0 && z === 0) {
+    if (angle === 0) return undefined;
     throw new RangeError(
       'The axis is (0, 0, 0), which has no direction, so a non-zero angle about it means nothing. Enter a non-zero axis, or angle 0.',
     );
   }
-  return n;
+  return unit4(0, x, y, z) as [0, number, number, number];
 }
 
 /**
@@ -27,10 +29,10 @@ export function axisLength(axis: Vec3, angle: number): number {
  * Angle 0 with a zero axis is the identity; a zero axis with a non-zero angle throws RangeError.
  */
 export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
-  const n = axisLength(axis, angle);
-  if (n === 0) return IDENTITY_QUAT;
-  const k = Math.sin(angle / 2) / n;
-  return [Math.cos(angle / 2), k * axis[0], k * axis[1], k * axis[2]];
+  const u = unitAxis(axis, angle);
+  if (!u) return IDENTITY_QUAT;
+  const s = Math.sin(angle / 2);
+  return [Math.cos(angle / 2), s * u[1], s * u[2], s * u[3]];
 }
 
 /**
@@ -38,10 +40,10 @@ export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
  * 1 − cos(angle) losing digits at small angles. The axis is normalized; see axisAngleToQuat for the zero axis.
  */
 export function axisAngleToMatrix(axis: Vec3, angle: number): Mat3 {
-  const n = axisLength(axis, angle);
-  if (n === 0) return IDENTITY_MAT3;
-  const k = Math.sin(angle / 2) / n;
-  return quatComponentsToMatrix(Math.cos(angle / 2), k * axis[0], k * axis[1], k * axis[2]);
+  const u = unitAxis(axis, angle);
+  if (!u) return IDENTITY_MAT3;
+  const s = Math.sin(angle / 2);
+  return quatComponentsToMatrix(Math.cos(angle / 2), s * u[1], s * u[2], s * u[3]);
 }
 
 /**
@@ -58,9 +60,9 @@ export function quatToAxisAngle(q: Quat): AxisAngle {
 
 /** quatToAxisAngle for a finite, non-zero, canonical (w ≥ 0) quaternion, not checked. */
 function canonicalQuatToAxisAngle(w: number, x: number, y: number, z: number): AxisAngle {
-  const sinPart = norm4(0, x, y, z);
-  if (sinPart === 0) return { axis: DEFAULT_AXIS, angle: 0 };
-  return { axis: [x / sinPart, y / sinPart, z / sinPart], angle: 2 * Math.atan2(sinPart, w) };
+  if (x === 0 && y === 0 && z === 0) return { axis: DEFAULT_AXIS, angle: 0 };
+  const u = unit4(0, x, y, z);
+  return { axis: [u[1], u[2], u[3]], angle: 2 * Math.atan2(norm4(0, x, y, z), w) };
 }
 
 /**

@@ -1,24 +1,8 @@
 import type { Mat3, Quat } from './types';
 import { requireQuat } from './validate';
+import { norm4, unit4 } from './vector';
 
 // Components are read by index, not destructured: on the V8 of Node 20, destructuring costs more than the arithmetic.
-
-/**
- * Euclidean length of the 4 numbers, without overflow or underflow for any finite input.
- * Precondition: finite components (not checked: callers validate).
- */
-export function norm4(w: number, x: number, y: number, z: number): number {
-  const sumSquares = w * w + x * x + y * y + z * z;
-  // Fast path; outside it squares over- or underflow, so scale by the largest component first.
-  if (sumSquares > 1e-290 && sumSquares < 1e290) return Math.sqrt(sumSquares);
-  const scale = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
-  if (scale === 0) return 0;
-  const a = w / scale;
-  const b = x / scale;
-  const c = y / scale;
-  const d = z / scale;
-  return scale * Math.sqrt(a * a + b * b + c * c + d * d);
-}
 
 /** ‖q‖. Throws RangeError on a non-finite component. */
 export function quatNorm(q: Quat): number {
@@ -38,10 +22,13 @@ export function zeroQuatError(): RangeError {
  * quaternion written out and read back keeps its exact bits.
  */
 export function quatNormalize(q: Quat): Quat {
-  const n = quatNorm(q);
-  if (n === 0) throw zeroQuatError();
-  if (Math.abs(n - 1) <= 2 * Number.EPSILON) return q;
-  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+  requireQuat(q);
+  const w = q[0], x = q[1], y = q[2], z = q[3];
+  const sumSquares = w * w + x * x + y * y + z * z;
+  // |‖q‖ − 1| ≤ 2ε, to first order.
+  if (Math.abs(sumSquares - 1) <= 4 * Number.EPSILON) return q;
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
+  return unit4(w, x, y, z);
 }
 
 /** Whether −q is the canonical one of ±q: w < 0, or w = 0 and the first non-zero of x, y, z is negative. */
@@ -61,8 +48,7 @@ export function quatCanonical(q: Quat): Quat {
 
 /** (w, x, y, z) / ‖(w, x, y, z)‖ in canonical form. Precondition: finite, not all 0 (not checked). */
 export function canonicalUnitQuat(w: number, x: number, y: number, z: number): Quat {
-  const n = isFlipped(w, x, y, z) ? -norm4(w, x, y, z) : norm4(w, x, y, z);
-  return [w / n + 0, x / n + 0, y / n + 0, z / n + 0];
+  return unit4(w, x, y, z, isFlipped(w, x, y, z) ? -1 : 1);
 }
 
 /** q*, the inverse rotation of a unit q. */
@@ -101,12 +87,8 @@ export function quatToMatrix(q: Quat): Mat3 {
 export function quatComponentsToMatrix(w: number, x: number, y: number, z: number): Mat3 {
   let n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-290 && n2 < 1e290)) {
-    const n = norm4(w, x, y, z);
-    if (n === 0) throw zeroQuatError();
-    w /= n;
-    x /= n;
-    y /= n;
-    z /= n;
+    if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
+    [w, x, y, z] = unit4(w, x, y, z);
     n2 = w * w + x * x + y * y + z * z;
   }
   const s = 2 / n2;

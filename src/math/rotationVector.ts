@@ -1,5 +1,6 @@
-import { axisLength, quatToAxisAngle } from './axisAngle';
-import { norm4, quatComponentsToMatrix } from './quaternion';
+import { quatToAxisAngle, unitAxis } from './axisAngle';
+import { quatComponentsToMatrix } from './quaternion';
+import { norm4 } from './vector';
 import { IDENTITY_MAT3, IDENTITY_QUAT, type Mat3, type Quat, type Vec3 } from './types';
 import { requireVec3 } from './validate';
 
@@ -9,22 +10,28 @@ import { requireVec3 } from './validate';
  * (more than one turn).
  */
 export function rotationVectorToQuat(v: Vec3): Quat {
-  requireVec3(v, 'The rotation vector');
-  const x = v[0], y = v[1], z = v[2];
-  const angle = norm4(0, x, y, z);
+  const angle = rotationVectorAngle(v);
   if (angle === 0) return IDENTITY_QUAT;
   const k = Math.sin(angle / 2) / angle;
-  return [Math.cos(angle / 2), k * x, k * y, k * z];
+  return [Math.cos(angle / 2), k * v[0], k * v[1], k * v[2]];
 }
 
 /** The seed's V2rotMat: the rotation by ‖v‖ radians about v. The zero vector gives the identity. */
 export function rotationVectorToMatrix(v: Vec3): Mat3 {
-  requireVec3(v, 'The rotation vector');
-  const x = v[0], y = v[1], z = v[2];
-  const angle = norm4(0, x, y, z);
+  const angle = rotationVectorAngle(v);
   if (angle === 0) return IDENTITY_MAT3;
   const k = Math.sin(angle / 2) / angle;
-  return quatComponentsToMatrix(Math.cos(angle / 2), k * x, k * y, k * z);
+  return quatComponentsToMatrix(Math.cos(angle / 2), k * v[0], k * v[1], k * v[2]);
+}
+
+/** ‖v‖, after checking v. Throws RangeError if it is not finite (an angle beyond the largest number). */
+function rotationVectorAngle(v: Vec3): number {
+  requireVec3(v, 'The rotation vector');
+  const angle = norm4(0, v[0], v[1], v[2]);
+  if (angle === Infinity) {
+    throw new RangeError('The rotation vector is too long: its length, the angle in radians, is beyond the largest number.');
+  }
+  return angle;
 }
 
 /**
@@ -32,10 +39,9 @@ export function rotationVectorToMatrix(v: Vec3): Mat3 {
  * A zero axis is allowed only with angle 0 (giving the zero vector); otherwise it throws RangeError.
  */
 export function axisAngleToRotationVector(axis: Vec3, angle: number): Vec3 {
-  const n = axisLength(axis, angle);
-  if (n === 0) return [0, 0, 0];
-  // axis / n first: angle / n would overflow for a tiny (subnormal) axis.
-  return [(axis[0] / n) * angle, (axis[1] / n) * angle, (axis[2] / n) * angle];
+  const u = unitAxis(axis, angle);
+  if (!u) return [0, 0, 0];
+  return [angle * u[1], angle * u[2], angle * u[3]];
 }
 
 /** The shortest rotation vector of q: length in [0, π]; the identity gives (0, 0, 0). */

@@ -9,7 +9,8 @@ export const DISPLAY_DECIMALS = 6;
  */
 export function formatDisplay(x: number, decimals = DISPLAY_DECIMALS): string {
   const fixed = x.toFixed(decimals);
-  const trimmed = fixed.includes('.') ? fixed.replace(/\.?0+$/, '') : fixed;
+  // toFixed switches to exponent notation from 1e21 on: trim only plain decimals.
+  const trimmed = fixed.includes('.') && !fixed.includes('e') ? fixed.replace(/\.?0+$/, '') : fixed;
   return trimmed === '-0' ? '0' : trimmed;
 }
 

@@ -4,8 +4,10 @@
 // (Number() would take all three).
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
 
+/** At most 24 characters (code points, so no emoji is cut in half), for quoting what the user typed. */
 function shorten(text: string): string {
-  return text.length > 24 ? `${text.slice(0, 24)}…` : text;
+  const characters = [...text.slice(0, 100)];
+  return characters.length > 24 ? `${characters.slice(0, 24).join('')}…` : text;
 }
 
 /**
