@@ -173,12 +173,21 @@ export function connectPanel(root: HTMLElement, store: RotationStore, options: P
       (event) => {
         event.preventDefault();
         matrixStatus.textContent = '';
+        let numbers: number[];
         let q: Quat;
         try {
-          q = view.representation.read(readNumbers(view), unit());
+          numbers = readNumbers(view);
         } catch (error) {
           if (!(error instanceof RangeError)) throw error;
-          showError(view, error.message, view === matrixView ? nearestButton() : undefined);
+          showError(view, error.message);
+          return;
+        }
+        try {
+          q = view.representation.read(numbers, unit());
+        } catch (error) {
+          if (!(error instanceof RangeError)) throw error;
+          // Nine numbers that are not a rotation: offer the closest one that is.
+          showError(view, error.message, view === matrixView ? nearestButton(numbers as unknown as Mat3) : undefined);
           return;
         }
         clearError(view);
@@ -190,10 +199,9 @@ export function connectPanel(root: HTMLElement, store: RotationStore, options: P
     );
   }
 
-  const nearestButton = () => {
+  const nearestButton = (typed: Mat3) => {
     const button = element('button', { type: 'button', class: 'nearest' }, 'Use nearest rotation');
     button.addEventListener('click', () => {
-      const typed = readNumbers(matrixView) as unknown as Mat3;
       const nearest = nearestRotation(typed);
       clearError(matrixView);
       store.set(matrixToQuat(nearest));
