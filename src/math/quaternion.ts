@@ -109,8 +109,15 @@ export function quatComponentsToMatrix(w: number, x: number, y: number, z: numbe
  * Preconditions: non-zero, finite a and b (not checked); they need not be unit.
  */
 export function quatAngleBetween(a: Quat, b: Quat): number {
-  const aw = a[0], ax = a[1], ay = a[2], az = a[3];
-  const bw = b[0], bx = b[1], by = b[2], bz = b[3];
+  let aw = a[0], ax = a[1], ay = a[2], az = a[3];
+  let bw = b[0], bx = b[1], by = b[2], bz = b[3];
+  const a2 = aw * aw + ax * ax + ay * ay + az * az;
+  const b2 = bw * bw + bx * bx + by * by + bz * bz;
+  if (!(a2 > 1e-140 && a2 < 1e140 && b2 > 1e-140 && b2 < 1e140)) {
+    // Far from unit, the products below would over- or underflow (1e-200 gave 0, 1e160 NaN): make both unit first.
+    [aw, ax, ay, az] = unit4(aw, ax, ay, az);
+    [bw, bx, by, bz] = unit4(bw, bx, by, bz);
+  }
   // a* ⊗ b
   const w = aw * bw + ax * bx + ay * by + az * bz;
   const x = aw * bx - ax * bw - ay * bz + az * by;

@@ -71,6 +71,12 @@ export function requireRotation(m: Mat3): void {
   throw notARotation([g11, g12, g13, g22, g23, g33], det);
 }
 
+/** 6 digits, or 12 where 6 would show a length just outside the tolerance as "1.00000" (instead of 1). */
+function lengthText(length: number): string {
+  const short = length.toPrecision(6);
+  return Number(short) === 1 ? length.toPrecision(12) : short;
+}
+
 function notARotation(gram: readonly number[], det: number): RangeError {
   // gram = [g11, g12, g13, g22, g23, g33]: the worst deviation from I, named by the columns involved.
   const entries = [[1, 1], [1, 2], [1, 3], [2, 2], [2, 3], [3, 3]] as const;
@@ -88,7 +94,7 @@ function notARotation(gram: readonly number[], det: number): RangeError {
     const value = gram[worst]!;
     const where =
       r === c
-        ? `column ${r} has length ${Math.sqrt(value).toPrecision(6)} instead of 1`
+        ? `column ${r} has length ${lengthText(Math.sqrt(value))} instead of 1`
         : `columns ${r} and ${c} are not perpendicular (dot product ${value.toPrecision(6)})`;
     return new RangeError(`This matrix is not a rotation: its columns must be perpendicular unit vectors, but ${where}.`);
   }
