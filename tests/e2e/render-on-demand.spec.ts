@@ -1,0 +1,68 @@
+/**
+ * The page draws only when something changes: no animation loop while idle, one frame per change.
+ * requestAnimationFrame is counted from before the app starts.
+ */
+
+import { cubeView, expect, test } from './support/fixtures';
+
+declare global {
+  interface Window {
+    __frames: { pending: number; ran: number; waitTwoFrames(): Promise<void> };
+  }
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(() => {
+    const request = window.requestAnimationFrame.bind(window);
+    const cancel = window.cancelAnimationFrame.bind(window);
+    const pending = new Set<number>();
+    const frames = {
+      get pending() {
+        return pending.size;
+      },
+      ran: 0,
+      // Two frames of the page's own clock, not counted: long enough for a loop to have asked for its next frame.
+      waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
+    };
+    window.__frames = frames;
+    window.requestAnimationFrame = (callback) => {
+      const id = request((time) => {
+        pending.delete(id);
+        frames.ran++;
+        callback(time);
+      });
+      pending.add(id);
+      return id;
+    };
+    window.cancelAnimationFrame = (id) => {
+      pending.delete(id);
+      cancel(id);
+    };
+  });
+});
+
+const frames = (page: import('@playwright/test').Page) =>
+  page.evaluate(() => ({ pending: window.__frames.pending, ran: window.__frames.ran }));
+
+test.describe('drawing on demand', () => {
+  test('an idle page asks for no frames', async ({ page }) => {
+    await page.goto('./');
+    await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    const before = await frames(page);
+    expect(before.ran).toBeGreaterThan(0); // it did draw the first frame
+    await page.evaluate(() => window.__frames.waitTwoFrames());
+    expect(await frames(page)).toEqual(before);
+  });
+
+  test('one key press draws one frame, then nothing more', async ({ page }) => {
+    await page.goto('./');
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    const before = await frames(page);
+    await page.getByRole('img', { name: /cube view/i }).press('ArrowRight');
+    await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    await page.evaluate(() => window.__frames.waitTwoFrames());
+    expect(await frames(page)).toEqual({ pending: 0, ran: before.ran + 1 });
+  });
+});
