@@ -3,7 +3,8 @@
  * to read the app's rotation exactly.
  */
 
-import { test as base, expect, type Locator, type Page } from '@playwright/test';
+import { test as base, expect as baseExpect, type Locator, type Page } from '@playwright/test';
+import { rotationDistance } from './rotation';
 
 export interface ConsoleProblems {
   /** Page errors and console errors seen so far (each a line of text). */
@@ -22,13 +23,33 @@ export const test = base.extend<{ consoleProblems: ConsoleProblems }>({
         if (message.type() === 'warning') problems.warnings.push(message.text());
       });
       await use(problems);
-      expect(problems.errors, 'the page logged errors').toEqual([]);
+      baseExpect(problems.errors, 'the page logged errors').toEqual([]);
     },
     { auto: true },
   ],
 });
 
-export { expect };
+/**
+ * Playwright's expect, plus `toBeSameRotation(expected, tolerance = 1e-9)`: the received quaternion (4 numbers)
+ * equals `expected` or `−expected` (the same rotation) to within `tolerance` in every component. Works with
+ * expect.poll, e.g. `await expect.poll(() => readQuaternion(view)).toBeSameRotation([1, 0, 0, 0])`.
+ */
+export const expect = baseExpect.extend({
+  toBeSameRotation(received: readonly number[], expected: readonly number[], tolerance = 1e-9) {
+    const distance = rotationDistance(received, expected);
+    const pass = distance <= tolerance;
+    const show = (q: readonly number[]) => `(${q.join(', ')})`;
+    return {
+      name: 'toBeSameRotation',
+      pass,
+      expected,
+      actual: received,
+      message: () =>
+        `expected quaternion ${show(received)} ${pass ? 'not ' : ''}to be ±${show(expected)} ` +
+        `within ${tolerance} per component; the largest difference is ${distance}`,
+    };
+  },
+});
 
 /** The element that carries data-quaternion (the one holding the cube's canvas). */
 export function cubeView(page: Page): Locator {
