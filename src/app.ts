@@ -18,7 +18,7 @@ export interface MountOptions {
 }
 
 export function mountArcball(store: RotationStore, options: MountOptions): () => void {
-  const view = connectView(options.viewRoot, store);
+  const view = connectView(options.viewRoot, store, { readonly: options.readonly ?? false });
   const disposers = [view.dispose];
   if (!options.readonly) {
     disposers.push(connectArcballControls(view.canvas, store, { onDragChange: view.setDragOverlay }));

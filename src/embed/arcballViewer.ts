@@ -74,6 +74,13 @@ export class ArcballViewer extends HTMLElement {
   }
 
   connectedCallback(): void {
+    // A page may have set `quaternion` before this script defined the element: that value then shadows the
+    // property on the instance. Take it, and set it through the property.
+    if (Object.hasOwn(this, 'quaternion')) {
+      const value = (this as { quaternion: readonly number[] }).quaternion;
+      delete (this as { quaternion?: unknown }).quaternion;
+      this.quaternion = value;
+    }
     this.#mount();
   }
 
@@ -110,7 +117,8 @@ export class ArcballViewer extends HTMLElement {
       this.#notice.hidden = true;
     } catch (error) {
       if (!(error instanceof RangeError)) throw error;
-      this.#notice.textContent = `arcball-viewer: ${error.message}`;
+      const shown = value.length > 40 ? `${value.slice(0, 40)}…` : value;
+      this.#notice.textContent = `arcball-viewer, ${name}="${shown}": ${error.message}`;
       this.#notice.hidden = false;
     }
   }

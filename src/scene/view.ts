@@ -16,14 +16,16 @@ export interface CubeView {
 }
 
 export const CANVAS_LABEL = 'Cube view. Drag to turn the cube; or focus it and use the arrow keys (5° a press, 1° with Shift).';
+export const READONLY_CANVAS_LABEL = 'Cube view (read-only): it shows the rotation, and cannot be turned here.';
 
-export function connectView(container: HTMLElement, store: RotationStore): CubeView {
+export function connectView(container: HTMLElement, store: RotationStore, { readonly = false } = {}): CubeView {
   const controller = new AbortController();
   const canvas = document.createElement('canvas');
   canvas.className = 'arcball-canvas';
-  canvas.tabIndex = 0;
+  canvas.tabIndex = readonly ? -1 : 0;
   canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', CANVAS_LABEL);
+  canvas.setAttribute('aria-label', readonly ? READONLY_CANVAS_LABEL : CANVAS_LABEL);
+  canvas.classList.toggle('readonly', readonly);
   container.append(canvas);
   const context = canvas.getContext('2d');
   if (!context) throw new Error('This browser cannot draw into a canvas (2D context unavailable).');

@@ -26,11 +26,13 @@ export function connectUrlState(store: RotationStore, { notice }: UrlStateOption
   const scheduleWrite = () => {
     timer ??= setTimeout(writeHash, URL_UPDATE_INTERVAL_MS);
   };
-  const applyHash = () => {
+  const applyHash = (atStart: boolean) => {
     const result = parseFragment(location.hash);
     notice.hidden = result.kind !== 'error';
     if (result.kind === 'error') {
-      notice.textContent = `${result.message} Starting from no rotation (the identity) instead.`;
+      notice.textContent = atStart
+        ? `${result.message} Starting from no rotation (the identity) instead.`
+        : `${result.message} Keeping the rotation shown.`;
     } else if (result.kind === 'rotation') {
       store.set(result.rotation);
     }
@@ -38,9 +40,12 @@ export function connectUrlState(store: RotationStore, { notice }: UrlStateOption
     clearTimeout(timer);
     writeHash();
   };
-  applyHash();
-  const unsubscribe = store.listen(scheduleWrite);
-  window.addEventListener('hashchange', applyHash, { signal: controller.signal });
+  applyHash(true);
+  const unsubscribe = store.listen(() => {
+    notice.hidden = true; // what it said is about an earlier rotation
+    scheduleWrite();
+  });
+  window.addEventListener('hashchange', () => applyHash(false), { signal: controller.signal });
   return () => {
     unsubscribe();
     controller.abort();
