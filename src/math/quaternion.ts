@@ -85,12 +85,9 @@ export function quatToMatrix(q: Quat): Mat3 {
 
 /** quatToMatrix for components already checked to be finite; throws RangeError if all are 0. */
 export function quatComponentsToMatrix(w: number, x: number, y: number, z: number): Mat3 {
-  let n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 1e-290 && n2 < 1e290)) {
-    if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
-    [w, x, y, z] = unit4(w, x, y, z);
-    n2 = w * w + x * x + y * y + z * z;
-  }
+  const n2 = w * w + x * x + y * y + z * z;
+  // Out of line, so the common path stays small enough for the JIT to inline.
+  if (!(n2 > 1e-290 && n2 < 1e290)) return scaledQuatToMatrix(w, x, y, z);
   const s = 2 / n2;
   const xs = x * s, ys = y * s, zs = z * s;
   const xx = x * xs, yy = y * ys, zz = z * zs;
@@ -101,6 +98,13 @@ export function quatComponentsToMatrix(w: number, x: number, y: number, z: numbe
     xy + wz, 1 - (xx + zz), yz - wx,
     xz - wy, yz + wx, 1 - (xx + yy),
   ];
+}
+
+/** quatComponentsToMatrix where ‖q‖² over- or underflows: normalize first (unit4 keeps every digit). */
+function scaledQuatToMatrix(w: number, x: number, y: number, z: number): Mat3 {
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
+  const u = unit4(w, x, y, z);
+  return quatComponentsToMatrix(u[0], u[1], u[2], u[3]);
 }
 
 /**
