@@ -88,7 +88,7 @@ function readNumbers(view: FormView): number[] {
 }
 
 export interface PanelOptions {
-  /** Hides the inputs' Apply buttons and makes the fields read-only (for ?readonly and the element). */
+  /** Makes the fields read-only and disables every button (for ?readonly and the element's readonly). */
   readonly readonly?: boolean;
 }
 

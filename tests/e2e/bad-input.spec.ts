@@ -19,7 +19,7 @@ import {
   type FormId,
 } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
-import { quatAbout, shown } from './support/rotation';
+import { quatAbout, shown } from '../support/rotation';
 import type { Page } from '@playwright/test';
 
 interface BadCase {

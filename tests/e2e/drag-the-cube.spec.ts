@@ -9,7 +9,7 @@ import { arcballPoint, arcballRotation, quatMultiply, quatNormalize, type Quat }
 import { cubeCanvas, expectFields, expectRotation, field, openApp } from './support/app';
 import { arcballCircleAlpha, canvasBox, drag, type Drag } from './support/canvas';
 import { cubeView, expect, test } from './support/fixtures';
-import { DEG, hamilton, quatAbout, type Quat4 } from './support/rotation';
+import { DEG, hamilton, quatAbout, type Quat4 } from '../support/rotation';
 
 /** The app's rotation after the drag `d`, begun at rotation `start`, with the math core. */
 function afterDrag(d: Drag, start: Quat = [1, 0, 0, 0]): Quat {

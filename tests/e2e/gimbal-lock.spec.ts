@@ -9,7 +9,7 @@
 
 import { applyForm, expectFields, form, openApp } from './support/app';
 import { expect, test } from './support/fixtures';
-import { DEG, shown } from './support/rotation';
+import { DEG, shown } from '../support/rotation';
 
 const sin = (deg: number) => shown(Math.sin(deg * DEG));
 const cos = (deg: number) => shown(Math.cos(deg * DEG));

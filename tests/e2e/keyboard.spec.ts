@@ -6,7 +6,7 @@
 import { axisAngleToQuat, quatMultiply, type Quat, type Vec3 } from '../../src/math';
 import { cubeCanvas, expectFields, expectRotation, field, openApp } from './support/app';
 import { cubeView, expect, readQuaternion, test } from './support/fixtures';
-import { DEG, hamilton, quatAbout } from './support/rotation';
+import { DEG, hamilton, quatAbout } from '../support/rotation';
 
 const c = Math.cos(2.5 * DEG);
 const s = Math.sin(2.5 * DEG);

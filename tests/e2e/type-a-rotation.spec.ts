@@ -15,7 +15,7 @@ import {
   type FieldValues,
 } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
-import { DEG, eulerMatrix, hamilton, quatAbout, shown } from './support/rotation';
+import { DEG, eulerMatrix, hamilton, quatAbout, shown } from '../support/rotation';
 
 const S = Math.SQRT1_2;
 

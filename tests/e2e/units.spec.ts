@@ -4,7 +4,7 @@
 
 import { applyForm, expectFields, expectRotation, form, openApp } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
-import { quatAbout } from './support/rotation';
+import { quatAbout } from '../support/rotation';
 
 test.beforeEach(async ({ page }) => {
   await openApp(page);

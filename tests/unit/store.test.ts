@@ -8,19 +8,10 @@ import fc from 'fast-check';
 import { describe, expect, it, vi } from 'vitest';
 import type { Quat } from '../../src/math/types';
 import { createRotationStore, type RotationListener } from '../../src/store';
+import { rotationDistance } from '../support/rotation';
 
 const H = Math.SQRT1_2;
 
-/** Largest componentwise difference between a and ±b (q and −q are the same rotation). */
-function rotationDistance(a: Quat, b: Quat): number {
-  let plus = 0;
-  let minus = 0;
-  for (let i = 0; i < 4; i++) {
-    plus = Math.max(plus, Math.abs(a[i]! - b[i]!));
-    minus = Math.max(minus, Math.abs(a[i]! + b[i]!));
-  }
-  return Math.min(plus, minus);
-}
 
 /**
  * q/‖q‖ for any non-zero finite q, computed so that nothing over- or underflows: divide by the largest |component|

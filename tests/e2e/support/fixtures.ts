@@ -4,7 +4,7 @@
  */
 
 import { test as base, expect as baseExpect, type Locator, type Page } from '@playwright/test';
-import { rotationDistance } from './rotation';
+import { rotationDistance } from '../../support/rotation';
 
 export interface ConsoleProblems {
   /** Page errors and console errors seen so far (each a line of text). */

@@ -15,6 +15,7 @@ import {
   type AngleUnit,
   type Representation,
 } from '../../../src/ui/representations';
+import { rotationDistance } from '../../support/rotation';
 
 type Id = Representation['id'];
 
@@ -57,16 +58,6 @@ function normalize(q: readonly number[]): Quat {
   return [q[0]! / n, q[1]! / n, q[2]! / n, q[3]! / n];
 }
 
-/** Largest componentwise difference between a and ±b (q and −q are the same rotation). */
-function rotationDistance(a: Quat, b: Quat): number {
-  let plus = 0;
-  let minus = 0;
-  for (let i = 0; i < 4; i++) {
-    plus = Math.max(plus, Math.abs(a[i]! - b[i]!));
-    minus = Math.max(minus, Math.abs(a[i]! + b[i]!));
-  }
-  return Math.min(plus, minus);
-}
 
 function expectClose(actual: readonly number[], expected: readonly number[], tolerance: number): void {
   expect(actual).toHaveLength(expected.length);

@@ -1,5 +1,5 @@
 /**
- * Small, independent arithmetic for the browser tests' expected values: written out by hand here, not taken from
+ * Small, independent arithmetic for the tests' expected values (unit and browser): written out by hand here, not taken from
  * the app, so a test that compares the two checks the app rather than itself.
  */
 
