@@ -2,7 +2,8 @@ import { defineConfig, devices } from '@playwright/test';
 import { resolveChromiumExecutable } from './tests/e2e/support/browser';
 
 const executablePath = resolveChromiumExecutable();
-const PORT = 4173;
+/** $E2E_PORT lets two runs (with their own $ARCBALL_OUT_DIR) go at once. */
+const PORT = Number(process.env['E2E_PORT'] || 4173);
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -32,10 +33,12 @@ export default defineConfig({
       ],
     },
   },
-  // The built dist/, served as a course site would serve it.
+  // The app built from the current sources, then served as a course site would serve it. Never an older build or a
+  // server already running: the run always tests what is in the working tree.
   webServer: {
-    command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
+    command: `npm run build:app && npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
-    reuseExistingServer: !process.env['CI'],
+    reuseExistingServer: false,
+    timeout: 180_000,
   },
 });

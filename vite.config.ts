@@ -15,6 +15,9 @@ function serveElementInDev(): Plugin {
   };
 }
 
+/** Where `vite build` writes and `vite preview` serves: dist/, or $ARCBALL_OUT_DIR (parallel e2e runs use their own). */
+const OUT_DIR = process.env['ARCBALL_OUT_DIR'] || 'dist';
+
 export default defineConfig(({ mode }) => ({
   // Relative base: dist/ works from any sub-path of a course site.
   base: './',
@@ -23,6 +26,7 @@ export default defineConfig(({ mode }) => ({
   build:
     mode === 'element'
       ? {
+          outDir: OUT_DIR,
           target: 'es2022',
           emptyOutDir: false,
           copyPublicDir: false,
@@ -31,7 +35,7 @@ export default defineConfig(({ mode }) => ({
           lib: { entry: ELEMENT_ENTRY, formats: ['es'], fileName: () => 'arcball-viewer.js' },
         }
       : // three.js alone is about 500 kB minified; one chunk is intended.
-        { target: 'es2022', chunkSizeWarningLimit: 1000 },
+        { outDir: OUT_DIR, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 1000 },
   test: {
     include: ['tests/unit/**/*.test.ts'],
     benchmark: { include: ['tests/bench/**/*.bench.ts'] },

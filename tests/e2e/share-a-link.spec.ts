@@ -182,8 +182,9 @@ test.describe('a copied link restores the rotation bit for bit', () => {
     await page.getByRole('button', { name: 'Copy link' }).click();
     await expect(page.getByRole('status').filter({ hasText: 'Link copied' })).toHaveText(/^Link copied/);
     const copied = await page.evaluate(() => navigator.clipboard.readText());
-    // location.href, not page.url(): Playwright may learn of a replaceState a moment late.
-    expect(copied).toBe(await page.evaluate(() => location.href));
+    // The address bar follows within an update interval (location.href, not page.url(): Playwright may learn of a
+    // replaceState a moment late).
+    await expect.poll(() => page.evaluate(() => location.href)).toBe(copied);
     expect(copied.endsWith(`#q=${original}`)).toBe(true);
 
     const other = await page.context().newPage();
