@@ -10,7 +10,7 @@ import { mountArcball } from '../app';
 import type { Quat } from '../math';
 import { sharedRendererHolderCount } from '../scene/sharedRenderer';
 import { createRotationStore } from '../store';
-import { parseRotation } from '../ui/fragment';
+import { parseRotation } from '../text/link';
 import styles from '../ui/styles.css?inline';
 
 const ELEMENT_STYLES = `

@@ -53,3 +53,16 @@ export const ORTHONORMAL_TOLERANCE = 1e-6;
 export const IDENTITY_QUAT: Quat = [1, 0, 0, 0];
 
 export const IDENTITY_MAT3: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/**
+ * An Euler-angle sequence in SciPy's notation: three axis letters, the angles given one per letter in their order.
+ * Lowercase is extrinsic (about the fixed axes): 'abc' with [α, β, γ] is R = R_c(γ)·R_b(β)·R_a(α).
+ * Uppercase is intrinsic (about the body's turned axes): 'ABC' with [α, β, γ] is R = R_A(α)·R_B(β)·R_C(γ).
+ * Tait–Bryan sequences use three different axes; proper Euler sequences repeat the first axis last.
+ * The seed's convention is 'xyz' with [φ, θ, ψ]; 'ZYX' with [ψ, θ, φ] is the same rotation.
+ */
+export type EulerSequence =
+  | 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx'
+  | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz'
+  | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'
+  | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';

@@ -5,7 +5,7 @@
  */
 
 import type { RotationStore } from '../store';
-import { formatNumberList } from '../ui/format';
+import { formatNumberList } from '../text/numbers';
 import { holdSharedRenderer } from './sharedRenderer';
 
 export interface CubeView {

@@ -6,9 +6,8 @@
 
 import { IDENTITY_QUAT, matrixToQuat, nearestRotation, quatToEuler, quatToMatrix, type Mat3, type Quat } from '../math';
 import type { RotationStore } from '../store';
-import { formatDisplay } from './format';
-import { parseNumber } from './parse';
-import { MATRIX_FIELD_NAMES, REPRESENTATIONS, fromRadians, type AngleUnit, type Representation } from './representations';
+import { formatDisplay, parseNumber } from '../text/numbers';
+import { MATRIX_FIELD_NAMES, REPRESENTATIONS, fromRadians, type AngleUnit, type Representation } from '../text/forms';
 
 interface FormView {
   readonly representation: Representation;

@@ -4,7 +4,7 @@
  */
 
 import type { RotationStore } from '../store';
-import { formatFragment, parseFragment } from './fragment';
+import { formatFragment, parseFragment } from '../text/link';
 
 export interface UrlStateOptions {
   /** Shows why a link's rotation was refused (plain text). */

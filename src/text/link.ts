@@ -5,9 +5,8 @@
  */
 
 import type { Quat } from '../math';
-import { formatNumberList } from './format';
-import { parseNumberList } from './parse';
-import { REPRESENTATIONS, type Representation } from './representations';
+import { formatNumberList, parseNumberList } from './numbers';
+import { REPRESENTATIONS, type Representation } from './forms';
 
 const KEYS: Readonly<Record<string, Representation['id']>> = {
   q: 'quat',

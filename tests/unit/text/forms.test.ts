@@ -14,7 +14,7 @@ import {
   toRadians,
   type AngleUnit,
   type Representation,
-} from '../../../src/ui/representations';
+} from '../../../src/text/forms';
 import { rotationDistance } from '../../support/rotation';
 
 type Id = Representation['id'];

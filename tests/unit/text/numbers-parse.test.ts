@@ -5,8 +5,7 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { formatExact, formatNumberList } from '../../../src/ui/format';
-import { parseNumber, parseNumberList } from '../../../src/ui/parse';
+import { formatExact, formatNumberList, parseNumber, parseNumberList } from '../../../src/text/numbers';
 
 const LABEL = 'ψ (about z, °)';
 const anyFinite = fc.double({ noNaN: true, noDefaultInfinity: true });

@@ -5,7 +5,7 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { DISPLAY_DECIMALS, formatDisplay, formatExact, formatNumberList } from '../../../src/ui/format';
+import { DISPLAY_DECIMALS, formatDisplay, formatExact, formatNumberList } from '../../../src/text/numbers';
 
 const anyFinite = fc.double({ noNaN: true, noDefaultInfinity: true });
 /** Below 1e21, where toFixed writes plain decimals. */
