@@ -17,8 +17,10 @@ import {
   type Mat3,
   type Quat,
 } from '../math';
+import { fromRadians, toRadians, type AngleUnit } from './conventions';
 
-export type AngleUnit = 'deg' | 'rad';
+export { fromRadians, toRadians, type AngleUnit };
+
 
 export interface Field {
   /** The input's name attribute, e.g. "euler.phi". */
@@ -41,15 +43,6 @@ export interface Representation {
   show(q: Quat, unit: AngleUnit): number[];
 }
 
-const DEG = Math.PI / 180;
-
-export function toRadians(angle: number, unit: AngleUnit): number {
-  return unit === 'deg' ? angle * DEG : angle;
-}
-
-export function fromRadians(angleRad: number, unit: AngleUnit): number {
-  return unit === 'deg' ? angleRad / DEG : angleRad;
-}
 
 const xyz = (prefix: string, what: string): Field[] =>
   (['x', 'y', 'z'] as const).map((c) => ({ name: `${prefix}.${c}`, label: `${what} ${c}` }));
