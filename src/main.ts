@@ -1,9 +1,14 @@
-/** The page: wires the store, the cube, the panel and the URL together. ?embed shows the cube alone; ?readonly locks it. */
+/**
+ * The page: wires the stores, the cube, the panel and the URL together. ?embed shows the cube alone; ?readonly
+ * locks it; ?forms=euler,quat chooses the forms.
+ */
 
+import './ui/styles.css';
 import { mountArcball } from './app';
-import { createRotationStore } from './store';
+import { createConventionsStore, createRotationStore } from './store';
+import { parseFormList } from './text/forms';
+import { connectConventionsMemory, localStorageIfAllowed } from './ui/conventionsMemory';
 import { connectCopyLink, connectFullViewLink, connectUrlState } from './ui/share';
-import styles from './ui/styles.css?inline';
 
 const byId = <T extends HTMLElement>(id: string): T => {
   const el = document.getElementById(id);
@@ -14,23 +19,40 @@ const byId = <T extends HTMLElement>(id: string): T => {
 const params = new URLSearchParams(location.search);
 const embed = params.has('embed');
 const readonly = params.has('readonly');
-
-const style = document.createElement('style');
-style.textContent = styles;
-document.head.append(style);
 document.documentElement.classList.toggle('embed', embed);
 
 const store = createRotationStore();
-connectUrlState(store, { notice: byId('link-notice') });
-mountArcball(store, {
+const conventions = createConventionsStore();
+const notice = byId('link-notice');
+connectConventionsMemory(conventions, localStorageIfAllowed());
+connectUrlState(store, conventions, { notice });
+
+let forms;
+const formsParam = params.get('forms');
+if (formsParam !== null) {
+  try {
+    forms = parseFormList(formsParam, '?forms=');
+  } catch (error) {
+    if (!(error instanceof RangeError)) throw error;
+    notice.textContent = `${error.message} Showing all five forms.`;
+    notice.hidden = false;
+  }
+}
+
+mountArcball(store, conventions, {
   viewRoot: byId('view'),
   ...(embed ? {} : { panelRoot: byId('panel') }),
   readonly,
+  ...(forms ? { forms } : {}),
 });
 if (embed) {
   const fullView = byId<HTMLAnchorElement>('full-view');
   fullView.hidden = false;
-  connectFullViewLink(fullView, store);
+  connectFullViewLink(fullView, store, conventions);
 } else {
-  connectCopyLink(byId<HTMLButtonElement>('copy-link'), byId('copy-status'), store);
+  connectCopyLink(
+    { button: byId<HTMLButtonElement>('copy-link'), status: byId('copy-status'), fallback: byId<HTMLInputElement>('copy-link-text') },
+    store,
+    conventions,
+  );
 }

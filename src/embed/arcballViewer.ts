@@ -1,20 +1,29 @@
 /**
- * <arcball-viewer>: the cube (and, with `panel`, the forms) in a shadow root, with its own store.
+ * <arcball-viewer>: the cube (and, with `panel`, the forms) in a shadow root, with its own stores.
  *
- * Attributes: quaternion="w,x,y,z" or euler="phi,theta,psi" (degrees, R = Rz(psi)·Ry(theta)·Rx(phi)); panel; readonly.
+ * Rotation attributes, each read in the element's conventions: quaternion="w,x,y,z" (in quaternion-order),
+ * euler="a,b,c" (in euler-sequence and units), axis-angle="x,y,z,angle" (angle in units), rotvec="x,y,z" (radians),
+ * matrix="r11,…,r33" (row-major, in matrix-meaning). Given together in the page's HTML, the first of quaternion,
+ * matrix, axis-angle, rotvec, euler wins, and a notice says so; changed later, the one changed wins.
+ * Convention attributes: euler-sequence, quaternion-order, matrix-meaning, units. Layout: panel, compact, forms,
+ * readonly. Reset returns to the rotation the attributes give (the teacher's start).
  * Property: quaternion ([w, x, y, z]; setting normalizes, and a bad value throws RangeError and changes nothing).
  * Event: rotationchange, detail.quaternion = [w, x, y, z], on every change from any source.
  */
 
 import { mountArcball } from '../app';
-import type { Quat } from '../math';
+import { IDENTITY_QUAT, parseEulerSequence, type Quat } from '../math';
 import { sharedRendererHolderCount } from '../scene/sharedRenderer';
-import { createRotationStore } from '../store';
-import { parseRotation } from '../text/link';
+import { createConventionsStore, createRotationStore } from '../store';
+import { DEFAULT_CONVENTIONS, type Conventions } from '../text/conventions';
+import { parseFormList, type FormId } from '../text/forms';
+import { shorten } from '../text/numbers';
+import { readRotationText } from '../text/rotationText';
 import styles from '../ui/styles.css?inline';
 
 const ELEMENT_STYLES = `
-:host { display: inline-block; position: relative; width: 300px; height: 300px; vertical-align: top; text-align: left; }
+:host { display: inline-block; position: relative; width: 300px; height: 300px; vertical-align: top; text-align: left;
+  box-sizing: border-box; max-width: 100%; }
 :host([panel]) { width: 520px; height: auto; }
 .viewer { width: 100%; height: 100%; }
 .arcball-view { width: 100%; height: 100%; max-height: none; aspect-ratio: auto; }
@@ -24,12 +33,52 @@ const ELEMENT_STYLES = `
   background: #fdecea; color: #b3261e; border-left: 3px solid #b3261e; overflow-wrap: anywhere; }
 `;
 
+/** One stylesheet for every element on the page (constructable: allowed under a strict style-src CSP). */
+let sheet: CSSStyleSheet | undefined;
+function elementSheet(): CSSStyleSheet {
+  if (!sheet) {
+    sheet = new CSSStyleSheet();
+    sheet.replaceSync(styles + ELEMENT_STYLES);
+  }
+  return sheet;
+}
+
 export interface RotationChangeDetail {
   readonly quaternion: [number, number, number, number];
 }
 
+/** Rotation attributes, in the order that decides which wins when the page's HTML gives several. */
+const ROTATION_ATTRIBUTES = {
+  quaternion: 'quat',
+  matrix: 'matrix',
+  'axis-angle': 'axisAngle',
+  rotvec: 'rotvec',
+  euler: 'euler',
+} as const satisfies Record<string, FormId>;
+type RotationAttribute = keyof typeof ROTATION_ATTRIBUTES;
+
+function oneOf<T extends string>(values: readonly T[]) {
+  return (value: string): T => {
+    if ((values as readonly string[]).includes(value)) return value as T;
+    throw new RangeError(`it must be ${values.map((v) => `"${v}"`).join(' or ')}.`);
+  };
+}
+
+const CONVENTION_ATTRIBUTES: { readonly [name: string]: { key: keyof Conventions; parse(value: string): string } } = {
+  'euler-sequence': { key: 'eulerSequence', parse: parseEulerSequence },
+  'quaternion-order': { key: 'quatOrder', parse: oneOf(['wxyz', 'xyzw']) },
+  'matrix-meaning': { key: 'matrixMeaning', parse: oneOf(['active', 'passive']) },
+  units: { key: 'units', parse: oneOf(['deg', 'rad']) },
+};
+
+const LAYOUT_ATTRIBUTES = ['panel', 'readonly', 'compact', 'forms'];
+
 export class ArcballViewer extends HTMLElement {
-  static readonly observedAttributes = ['quaternion', 'euler', 'panel', 'readonly'];
+  static readonly observedAttributes = [
+    ...Object.keys(ROTATION_ATTRIBUTES),
+    ...Object.keys(CONVENTION_ATTRIBUTES),
+    ...LAYOUT_ATTRIBUTES,
+  ];
 
   /** Views on the page holding the shared WebGL renderer (0 when none: the context is released). */
   static get activeViews(): number {
@@ -37,16 +86,21 @@ export class ArcballViewer extends HTMLElement {
   }
 
   readonly #store = createRotationStore();
+  readonly #conventions = createConventionsStore();
   readonly #viewRoot = document.createElement('div');
   readonly #panelRoot = document.createElement('div');
   readonly #notice = document.createElement('p');
+  /** What each attribute said was wrong (shown together). */
+  readonly #problems = new Map<string, string>();
+  /** Where Reset goes: the rotation the attributes give. */
+  #start: Quat = IDENTITY_QUAT;
+  #started = false;
   #unmount: (() => void) | undefined;
 
   constructor() {
     super();
     const shadow = this.attachShadow({ mode: 'open' });
-    const style = document.createElement('style');
-    style.textContent = styles + ELEMENT_STYLES;
+    shadow.adoptedStyleSheets = [elementSheet()];
     const viewer = document.createElement('div');
     viewer.className = 'viewer';
     this.#viewRoot.className = 'arcball-view';
@@ -55,7 +109,7 @@ export class ArcballViewer extends HTMLElement {
     this.#notice.setAttribute('role', 'alert');
     this.#notice.hidden = true;
     viewer.append(this.#viewRoot, this.#panelRoot);
-    shadow.append(style, this.#notice, viewer);
+    shadow.append(this.#notice, viewer);
     this.#store.listen((q) => {
       const detail: RotationChangeDetail = { quaternion: [...q] };
       this.dispatchEvent(new CustomEvent('rotationchange', { detail, bubbles: true, composed: true }));
@@ -74,12 +128,22 @@ export class ArcballViewer extends HTMLElement {
   }
 
   connectedCallback(): void {
-    // A page may have set `quaternion` before this script defined the element: that value then shadows the
-    // property on the instance. Take it, and set it through the property.
-    if (Object.hasOwn(this, 'quaternion')) {
-      const value = (this as { quaternion: readonly number[] }).quaternion;
-      delete (this as { quaternion?: unknown }).quaternion;
-      this.quaternion = value;
+    if (!this.#started) {
+      this.#started = true;
+      for (const name of Object.keys(CONVENTION_ATTRIBUTES)) this.#applyConventionAttribute(name);
+      this.#applyStartRotation();
+      // A page may have set `quaternion` before this script defined the element: that value then shadows the
+      // property on the instance. Take it, and set it through the property; a bad one is refused like any other.
+      if (Object.hasOwn(this, 'quaternion')) {
+        const value = (this as { quaternion: unknown }).quaternion;
+        delete (this as { quaternion?: unknown }).quaternion;
+        try {
+          this.quaternion = value as readonly number[];
+        } catch (error) {
+          if (!(error instanceof RangeError)) throw error;
+          this.#setProblem('quaternion property', `arcball-viewer: the quaternion set before the element was defined was refused: ${error.message}`);
+        }
+      }
     }
     this.#mount();
   }
@@ -90,8 +154,13 @@ export class ArcballViewer extends HTMLElement {
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
-    if (name === 'quaternion' || name === 'euler') {
-      if (value !== null) this.#applyRotationAttribute(name, value);
+    // Before the element is connected, all attributes are read together in connectedCallback.
+    if (!this.#started) return;
+    if (Object.hasOwn(ROTATION_ATTRIBUTES, name)) {
+      this.#problems.delete('rotation attributes');
+      if (value !== null) this.#applyRotationAttribute(name as RotationAttribute, value);
+    } else if (Object.hasOwn(CONVENTION_ATTRIBUTES, name)) {
+      this.#applyConventionAttribute(name);
     } else if (this.#unmount) {
       this.#unmount();
       this.#unmount = undefined;
@@ -103,24 +172,78 @@ export class ArcballViewer extends HTMLElement {
     if (this.#unmount) return;
     const panel = this.hasAttribute('panel');
     this.#panelRoot.hidden = !panel;
-    this.#unmount = mountArcball(this.#store, {
+    let forms: FormId[] | undefined;
+    const formsAttribute = this.getAttribute('forms');
+    this.#problems.delete('forms');
+    if (formsAttribute !== null) {
+      try {
+        forms = parseFormList(formsAttribute, `arcball-viewer, forms="${shorten(formsAttribute)}"`);
+      } catch (error) {
+        if (!(error instanceof RangeError)) throw error;
+        this.#problems.set('forms', `${error.message} All five are shown.`);
+      }
+    }
+    this.#showProblems();
+    this.#unmount = mountArcball(this.#store, this.#conventions, {
       viewRoot: this.#viewRoot,
       ...(panel ? { panelRoot: this.#panelRoot } : {}),
       readonly: this.hasAttribute('readonly'),
+      compact: this.hasAttribute('compact'),
+      ...(forms ? { forms } : {}),
+      resetRotation: () => this.#start,
     });
   }
 
+  /** The rotation attributes of the page's HTML: the first given wins; a notice says so when there are several. */
+  #applyStartRotation(): void {
+    const given = (Object.keys(ROTATION_ATTRIBUTES) as RotationAttribute[]).filter((name) => this.hasAttribute(name));
+    const [winner, ...others] = given;
+    if (!winner) return;
+    this.#applyRotationAttribute(winner, this.getAttribute(winner)!);
+    if (others.length > 0) {
+      this.#setProblem(
+        'rotation attributes',
+        `arcball-viewer has ${given.map((n) => `${n}="…"`).join(' and ')}: ${winner} is used and ${others.join(', ')} ignored ` +
+          '(quaternion wins over matrix, axis-angle, rotvec and euler). Give one; an attribute changed later wins.',
+      );
+    }
+  }
+
   /** A bad attribute is shown inside the element (the page's author sees why) and changes nothing. */
-  #applyRotationAttribute(name: 'quaternion' | 'euler', value: string): void {
+  #applyRotationAttribute(name: RotationAttribute, value: string): void {
     try {
-      this.#store.set(parseRotation(name === 'quaternion' ? 'quat' : 'euler', value, `The ${name} attribute`));
-      this.#notice.hidden = true;
+      const { rotation } = readRotationText(ROTATION_ATTRIBUTES[name], value, this.#conventions.get(), `The ${name} attribute`);
+      this.#store.set(rotation);
+      this.#start = this.#store.get();
+      this.#setProblem(name, undefined);
     } catch (error) {
       if (!(error instanceof RangeError)) throw error;
-      const shown = value.length > 40 ? `${value.slice(0, 40)}…` : value;
-      this.#notice.textContent = `arcball-viewer, ${name}="${shown}": ${error.message}`;
-      this.#notice.hidden = false;
+      this.#setProblem(name, `arcball-viewer, ${name}="${shorten(value)}": ${error.message}`);
     }
+  }
+
+  #applyConventionAttribute(name: string): void {
+    const { key, parse } = CONVENTION_ATTRIBUTES[name]!;
+    const value = this.getAttribute(name);
+    try {
+      const parsed = value === null ? DEFAULT_CONVENTIONS[key] : parse(value);
+      this.#conventions.set({ ...this.#conventions.get(), [key]: parsed });
+      this.#setProblem(name, undefined);
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      this.#setProblem(name, `arcball-viewer, ${name}="${shorten(value ?? '')}": ${error.message}`);
+    }
+  }
+
+  #setProblem(key: string, message: string | undefined): void {
+    if (message === undefined) this.#problems.delete(key);
+    else this.#problems.set(key, message);
+    this.#showProblems();
+  }
+
+  #showProblems(): void {
+    this.#notice.textContent = [...this.#problems.values()].join(' ');
+    this.#notice.hidden = this.#problems.size === 0;
   }
 }
 

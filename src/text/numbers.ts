@@ -32,7 +32,7 @@ export function formatNumberList(values: readonly number[]): string {
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
 
 /** At most 24 characters (code points, so no emoji is cut in half), for quoting what the user typed. */
-function shorten(text: string): string {
+export function shorten(text: string): string {
   const characters = [...text.slice(0, 100)];
   return characters.length > 24 ? `${characters.slice(0, 24).join('')}…` : text;
 }
@@ -52,6 +52,16 @@ export function parseNumber(text: string, label: string): number {
 }
 
 /**
+ * The decimal places a typed number was written to: "0.8660" 4, "1" 0, "1.5e-3" 4, "12e2" 0. Text that is not a
+ * plain decimal gives 0.
+ */
+export function decimalPlaces(text: string): number {
+  const match = /^[+-]?\d*(?:\.(\d*))?(?:e([+-]?\d+))?$/i.exec(text.trim().replace(/\u2212/g, '-'));
+  if (!match) return 0;
+  return Math.max(0, (match[1]?.length ?? 0) - Number(match[2] ?? 0));
+}
+
+/**
  * A comma-separated list of exactly `count` numbers (as in a URL fragment or an attribute), or a RangeError.
  */
 export function parseNumberList(text: string, count: number, what: string): number[] {
@@ -60,4 +70,15 @@ export function parseNumberList(text: string, count: number, what: string): numb
     throw new RangeError(`${what} needs ${count} comma-separated numbers, but has ${parts.length}.`);
   }
   return parts.map((part, i) => parseNumber(part, `${what}, number ${i + 1},`));
+}
+
+// A number not glued to a word or another number: "r11" and "3x3" give none; a C/C# float suffix (0.5f) is allowed.
+const NUMBER_IN_TEXT = /(?<![\w.])[+\-\u2212]?(?:\d+\.?\d*|\.\d+)(?:e[+\-\u2212]?\d+)?(?:[fd](?![\w.]))?(?![\w.])/giu;
+
+/**
+ * The numbers in pasted text, in reading order, as the text of each: "1, 0, 0, 0", "[[1, 0, 0], [0, 1, 0], …]"
+ * (NumPy), "[1 0 0; 0 1 0; 0 0 1]" (MATLAB), tab- or line-separated columns, "w=1 x=0 …".
+ */
+export function findNumbers(text: string): string[] {
+  return [...text.matchAll(NUMBER_IN_TEXT)].map((m) => m[0].replace(/[fd]$/i, ''));
 }

@@ -1,258 +1,440 @@
 /**
- * The form panel: one form per representation, the unit choice and Reset. Every field shows the store's rotation;
- * a form writes to the store only when all its fields are valid, and otherwise shows why in its alert and keeps
- * what the user typed.
+ * The form panel: the conventions, then one form per representation (src/text/forms.ts), in one generic loop.
+ * Every field shows the store's rotation in the current conventions, refreshed at most once per animation frame.
+ * A form writes to the store only when all its fields can be read; otherwise it says why in its alert, marks the
+ * fields at fault and keeps what the user typed. Applying a form unchanged, exactly as shown, changes nothing.
  */
 
-import { IDENTITY_QUAT, matrixToQuat, nearestRotation, quatToEuler, quatToMatrix, type Mat3, type Quat } from '../math';
-import type { RotationStore } from '../store';
-import { formatDisplay, parseNumber } from '../text/numbers';
-import { MATRIX_FIELD_NAMES, REPRESENTATIONS, fromRadians, type AngleUnit, type Representation } from '../text/forms';
-
-interface FormView {
-  readonly representation: Representation;
-  readonly form: HTMLFormElement;
-  readonly inputs: readonly HTMLInputElement[];
-  readonly labels: readonly HTMLElement[];
-  readonly alert: HTMLElement;
-}
-
-function element<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<Record<string, string>> = {},
-  ...children: (Node | string)[]
-): HTMLElementTagNameMap[K] {
-  const el = document.createElement(tag);
-  for (const [key, value] of Object.entries(props)) if (value !== undefined) el.setAttribute(key, value);
-  el.append(...children);
-  return el;
-}
-
-function unitSuffix(unit: AngleUnit): string {
-  return unit === 'deg' ? ' (°)' : ' (rad)';
-}
-
-function buildForm(representation: Representation): FormView {
-  const { id, title, convention, fields } = representation;
-  const alert = element('div', { role: 'alert', class: 'form-error' });
-  alert.hidden = true;
-  const labels: HTMLElement[] = [];
-  const inputs = fields.map((field) => {
-    const input = element('input', {
-      name: field.name,
-      type: 'text',
-      inputmode: 'decimal',
-      autocomplete: 'off',
-      spellcheck: 'false',
-    });
-    return input;
-  });
-  const fieldRows = fields.map((field, i) => {
-    const text = element('span', { class: 'field-label' }, field.label);
-    labels.push(text);
-    return element('label', { class: 'field' }, text, inputs[i]!);
-  });
-  const form = element(
-    'form',
-    { class: `rep rep-${id}`, 'aria-label': title, novalidate: '' },
-    element('h2', {}, title),
-    element('p', { class: 'convention' }, convention),
-    element('div', { class: `fields fields-${id}` }, ...fieldRows),
-    element('div', { class: 'form-actions' }, element('button', { type: 'submit' }, 'Apply')),
-    alert,
-  );
-  return { representation, form, inputs, labels, alert };
-}
-
-function showError(view: FormView, message: string, extra?: Node): void {
-  view.alert.replaceChildren(element('span', {}, message));
-  if (extra) view.alert.append(' ', extra);
-  view.alert.hidden = false;
-  view.inputs.forEach((input) => input.setAttribute('aria-invalid', 'true'));
-}
-
-function clearError(view: FormView): void {
-  view.alert.replaceChildren();
-  view.alert.hidden = true;
-  view.inputs.forEach((input) => input.removeAttribute('aria-invalid'));
-}
-
-function hasError(view: FormView): boolean {
-  return !view.alert.hidden;
-}
-
-/** The typed numbers, or a RangeError naming the first bad field. */
-function readNumbers(view: FormView): number[] {
-  return view.inputs.map((input, i) => parseNumber(input.value, view.representation.fields[i]!.label));
-}
+import { IDENTITY_QUAT, type Quat } from '../math';
+import type { ConventionsStore, RotationStore } from '../store';
+import { CONVENTION_PRESETS, presetOf, type Conventions } from '../text/conventions';
+import { FORMS, FormInputError, readText, showText, type Form, type FormId, type Setting } from '../text/forms';
+import { findNumbers } from '../text/numbers';
+import { exactValues } from '../text/rotationText';
+import { copyText } from './clipboard';
+import { element } from './dom';
 
 export interface PanelOptions {
-  /** Makes the fields read-only and disables every button (for ?readonly and the element's readonly). */
+  /** Read-only fields and no Apply or Reset (for ?readonly and the element's readonly). */
   readonly readonly?: boolean;
+  /** Which forms, in this order (default: all five). */
+  readonly forms?: readonly FormId[];
+  /** Forms that fold (details/summary), for course pages. */
+  readonly compact?: boolean;
+  /** Where Reset goes: the identity in the app, the teacher's start in an element. */
+  readonly resetRotation?: () => Quat;
+  /** Says something to screen readers (a polite live region). */
+  readonly announce?: (text: string) => void;
 }
 
-export function connectPanel(root: HTMLElement, store: RotationStore, options: PanelOptions = {}): () => void {
-  const controller = new AbortController();
-  const { signal } = controller;
-  const views = REPRESENTATIONS.map(buildForm);
-  const eulerView = views.find((v) => v.representation.id === 'euler')!;
-  const matrixView = views.find((v) => v.representation.id === 'matrix')!;
+interface FormView {
+  readonly form: Form;
+  readonly element: HTMLFormElement;
+  readonly fieldsBox: HTMLElement;
+  readonly rows: ReadonlyMap<string, { row: HTMLLabelElement; label: HTMLElement; input: HTMLInputElement }>;
+  readonly convention: HTMLElement;
+  readonly alert: HTMLElement;
+  readonly status: HTMLElement;
+  readonly copyFallback: HTMLInputElement;
+  readonly notes: Map<string, HTMLElement>;
+  /** What the fields were last set to, by input name. */
+  readonly displayed: Map<string, string>;
+  /** The field order last laid out (input names joined). */
+  order: string;
+  hasError: boolean;
+  /** Edited and not applied: kept until the rotation changes while the focus is elsewhere. */
+  dirty: boolean;
+  /** The rotation the fields were last set from. */
+  shownFor: Quat | undefined;
+  /** The rotation the status message is about; the message goes when the rotation changes. */
+  statusFor: Quat | undefined;
+}
 
-  const unitChoice = element(
+let panelCount = 0;
+
+function settingControl(setting: Setting, idPrefix: string): HTMLElement {
+  if (setting.kind === 'select') {
+    const select = element('select', { name: setting.name, id: `${idPrefix}-${setting.name}` });
+    for (const option of setting.options) select.append(element('option', { value: String(option.value) }, option.label));
+    return element('label', { class: 'setting' }, element('span', { class: 'setting-legend' }, setting.legend), select);
+  }
+  return element(
     'fieldset',
-    { class: 'units' },
-    element('legend', {}, 'Angle unit (Euler angles, axis angle)'),
-    ...(['deg', 'rad'] as const).map((unit) =>
-      element(
-        'label',
-        {},
-        element('input', { type: 'radio', name: 'units', value: unit, ...(unit === 'deg' ? { checked: '' } : {}) }),
-        unit === 'deg' ? ' degrees' : ' radians',
-      ),
+    { class: 'setting setting-radio' },
+    element('legend', { class: 'setting-legend' }, setting.legend),
+    ...setting.options.map((option) =>
+      element('label', {}, element('input', { type: 'radio', name: setting.name, value: String(option.value) }), ` ${option.label}`),
     ),
   );
-  const unit = (): AngleUnit =>
-    (unitChoice.querySelector<HTMLInputElement>('input[name="units"]:checked')?.value as AngleUnit | undefined) ?? 'deg';
+}
 
-  const secondSolution = element('output', { class: 'second-solution', 'aria-label': 'Second solution' });
-  const gimbalNotice = element('p', { class: 'gimbal-notice', role: 'note' });
-  eulerView.form.insertBefore(
-    element('p', { class: 'solution-line' }, 'Second solution (same rotation): ', secondSolution),
-    eulerView.alert,
+/** Sets a select or radio group named `name` inside `root` to `value`. */
+function syncControl(root: HTMLElement, name: string, value: string): void {
+  for (const control of root.querySelectorAll<HTMLInputElement | HTMLSelectElement>(`[name="${name}"]`)) {
+    if (control instanceof HTMLSelectElement) {
+      if (control.value !== value) control.value = value;
+    } else {
+      control.checked = control.value === value;
+    }
+  }
+}
+
+const UNIT_SETTING: Setting<'units'> = {
+  key: 'units',
+  name: 'units',
+  legend: 'Angle unit (Euler angles, axis angle)',
+  kind: 'radio',
+  options: [
+    { value: 'deg', label: 'degrees' },
+    { value: 'rad', label: 'radians' },
+  ],
+};
+
+export function connectPanel(
+  root: HTMLElement,
+  store: RotationStore,
+  conventions: ConventionsStore,
+  options: PanelOptions = {},
+): () => void {
+  const controller = new AbortController();
+  const { signal } = controller;
+  const uid = `arcball-panel-${++panelCount}`;
+  const readonly = options.readonly ?? false;
+  const announce = options.announce ?? (() => {});
+  const forms = (options.forms ?? FORMS.map((f) => f.id)).map((id) => FORMS.find((f) => f.id === id)!);
+
+  // --- Building -------------------------------------------------------------------------------------------
+  const presetSelect = element(
+    'select',
+    { name: 'conventions.preset', id: `${uid}-preset` },
+    element('option', { value: 'custom' }, 'Custom (as set in each form)'),
+    ...CONVENTION_PRESETS.map((p) => element('option', { value: p.id }, p.label)),
   );
-  eulerView.form.insertBefore(gimbalNotice, eulerView.alert);
-  const matrixStatus = element('p', { class: 'form-status', role: 'status' });
-  matrixView.form.append(matrixStatus);
+  const conventionsBar = element(
+    'div',
+    { class: 'conventions', role: 'group', 'aria-label': 'Conventions' },
+    element('label', { class: 'setting' }, element('span', { class: 'setting-legend' }, 'Conventions of'), presetSelect),
+    settingControl(UNIT_SETTING, uid),
+  );
 
-  const reset = element('button', { type: 'button', class: 'reset' }, 'Reset');
-  root.replaceChildren(unitChoice, ...views.map((v) => v.form), element('div', { class: 'panel-actions' }, reset));
-
-  const show = (view: FormView, q: Quat) => {
-    const values = view.representation.show(q, unit());
-    view.inputs.forEach((input, i) => (input.value = formatDisplay(values[i]!)));
-  };
-  const showEulerExtras = (q: Quat) => {
-    const { solutions, gimbalLock } = quatToEuler(q);
-    const u = unit();
-    const symbol = u === 'deg' ? '°' : ' rad';
-    const fmt = (rad: number) => `${formatDisplay(fromRadians(rad, u))}${symbol}`;
-    const [, second] = solutions;
-    secondSolution.value = `φ = ${fmt(second.phi)}, θ = ${fmt(second.theta)}, ψ = ${fmt(second.psi)}`;
-    gimbalNotice.hidden = !gimbalLock;
-    if (gimbalLock) {
-      const up = solutions[0].theta > 0;
-      const combined = up ? solutions[0].phi - solutions[0].psi : solutions[0].phi + solutions[0].psi;
-      gimbalNotice.textContent =
-        `Gimbal lock: θ = ${up ? '+' : '−'}90°, so the turns by φ and by ψ are about the same axis and only ` +
-        `φ ${up ? '−' : '+'} ψ = ${fmt(combined)} is determined. It is shown with φ = 0; any φ with ψ to match is the same rotation.`;
+  const views: FormView[] = forms.map((form) => {
+    const formId = `${uid}-${form.id}`;
+    const alert = element('div', { role: 'alert', class: 'form-error', id: `${formId}-error` });
+    alert.hidden = true;
+    const rows = new Map<string, { row: HTMLLabelElement; label: HTMLElement; input: HTMLInputElement }>();
+    for (const field of form.fields(conventions.get())) {
+      const input = element('input', {
+        name: field.name,
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+      });
+      input.readOnly = readonly;
+      const label = element('span', { class: 'field-label' });
+      rows.set(field.name, { row: element('label', { class: 'field' }, label, input), label, input });
     }
-  };
-  const refreshLabels = () => {
-    const suffix = unitSuffix(unit());
-    views.forEach((view) =>
-      view.representation.fields.forEach((field, i) => {
-        view.labels[i]!.textContent = field.isAngle ? field.label + suffix : field.label;
-      }),
+    const fieldsBox = element('div', { class: `fields fields-${form.id}` });
+    const convention = element('p', { class: 'convention' });
+    const status = element('p', { class: 'form-status', role: 'status' });
+    const copyFallback = element('input', { class: 'copy-fallback', readonly: '', 'aria-label': `${form.title}: exact values` });
+    copyFallback.hidden = true;
+    const copy = element('button', { type: 'button', class: 'secondary copy' }, 'Copy');
+    copy.setAttribute('aria-label', `Copy the ${form.title.toLowerCase()} at full precision`);
+    const actions = element('div', { class: 'form-actions' });
+    if (!readonly) actions.append(element('button', { type: 'submit' }, 'Apply'));
+    actions.append(copy);
+    const formElement = element(
+      'form',
+      { class: `rep rep-${form.id}`, 'aria-label': form.title, novalidate: '' },
+      element('h2', {}, form.title),
+      ...(form.settings.length ? [element('div', { class: 'settings' }, ...form.settings.map((s) => settingControl(s, formId)))] : []),
+      convention,
+      fieldsBox,
+      actions,
+      copyFallback,
+      alert,
+      status,
     );
-  };
-
-  /** Every form without a pending error shows the rotation; `force` also overwrites the ones with errors. */
-  const refresh = (force = false) => {
-    const q = store.get();
-    for (const view of views) {
-      if (force) clearError(view);
-      if (!hasError(view)) show(view, q);
-    }
-    showEulerExtras(q);
-  };
-
-  for (const view of views) {
-    view.form.addEventListener(
-      'submit',
-      (event) => {
-        event.preventDefault();
-        matrixStatus.textContent = '';
-        let numbers: number[];
-        let q: Quat;
-        try {
-          numbers = readNumbers(view);
-        } catch (error) {
-          if (!(error instanceof RangeError)) throw error;
-          showError(view, error.message);
-          return;
-        }
-        try {
-          q = view.representation.read(numbers, unit());
-        } catch (error) {
-          if (!(error instanceof RangeError)) throw error;
-          // Nine numbers that are not a rotation: offer the closest one that is.
-          showError(view, error.message, view === matrixView ? nearestButton(numbers as unknown as Mat3) : undefined);
-          return;
-        }
-        clearError(view);
-        store.set(q);
-        // The store does not notify when the rotation is unchanged; the form still shows its normalized values.
-        show(view, store.get());
+    const view: FormView = {
+      form,
+      element: formElement,
+      fieldsBox,
+      rows,
+      convention,
+      alert,
+      status,
+      copyFallback,
+      notes: new Map(),
+      displayed: new Map(),
+      order: '',
+      hasError: false,
+      dirty: false,
+      shownFor: undefined,
+      statusFor: undefined,
+    };
+    copy.addEventListener(
+      'click',
+      () => {
+        const text = exactValues(form.id, store.get(), conventions.get()).join(', ');
+        view.statusFor = store.get();
+        void copyText(text, 'The values', { status, fallback: copyFallback }, `Copied at full precision: ${text}`);
       },
       { signal },
     );
-  }
+    return view;
+  });
 
-  const nearestButton = (typed: Mat3) => {
-    const button = element('button', { type: 'button', class: 'nearest' }, 'Use nearest rotation');
-    button.addEventListener('click', () => {
-      const nearest = nearestRotation(typed);
-      clearError(matrixView);
-      store.set(matrixToQuat(nearest));
-      show(matrixView, store.get());
-      matrixStatus.textContent = describeChange(typed, quatToMatrix(store.get()));
-    }, { signal });
-    return button;
+  const reset = readonly ? undefined : element('button', { type: 'button', class: 'reset secondary' }, 'Reset');
+  const formNodes = views.map((view, i) => {
+    if (!options.compact) return view.element;
+    const fold = element('details', { class: 'rep-fold' }, element('summary', {}, view.form.title), view.element);
+    fold.open = i === 0;
+    return fold;
+  });
+  root.replaceChildren(
+    conventionsBar,
+    ...formNodes,
+    ...(reset ? [element('div', { class: 'panel-actions' }, reset)] : []),
+  );
+
+  // --- Showing --------------------------------------------------------------------------------------------
+  const layOut = (view: FormView, c: Conventions) => {
+    const fields = view.form.fields(c);
+    const order = fields.map((f) => f.name).join();
+    if (order !== view.order) {
+      view.fieldsBox.replaceChildren(...fields.map((f) => view.rows.get(f.name)!.row));
+      view.order = order;
+    }
+    for (const field of fields) {
+      const { label } = view.rows.get(field.name)!;
+      if (label.textContent !== field.label) label.textContent = field.label;
+    }
+    const text = view.form.convention(c);
+    if (view.convention.textContent !== text) view.convention.textContent = text;
+    for (const setting of view.form.settings) syncControl(view.element, setting.name, String(c[setting.key]));
   };
 
-  reset.addEventListener(
+  const showError = (view: FormView, error: RangeError) => {
+    const fields = view.form.fields(conventions.get());
+    const atFault = new Set((error instanceof FormInputError ? error.fields : fields.map((_, i) => i)).map((i) => fields[i]!.name));
+    view.alert.replaceChildren(element('span', {}, error.message));
+    const repair = error instanceof FormInputError ? error.repair : undefined;
+    if (repair && !readonly) {
+      const button = element('button', { type: 'button', class: 'secondary nearest' }, repair.label);
+      button.addEventListener('click', () => commit(view, repair.apply()), { signal });
+      view.alert.append(' ', button);
+    }
+    view.alert.hidden = false;
+    view.hasError = true;
+    for (const [name, { input }] of view.rows) {
+      if (atFault.has(name)) {
+        input.setAttribute('aria-invalid', 'true');
+        input.setAttribute('aria-describedby', view.alert.id);
+      } else {
+        input.removeAttribute('aria-invalid');
+        input.removeAttribute('aria-describedby');
+      }
+    }
+  };
+
+  const clearError = (view: FormView) => {
+    view.alert.replaceChildren();
+    view.alert.hidden = true;
+    view.hasError = false;
+    for (const { input } of view.rows.values()) {
+      input.removeAttribute('aria-invalid');
+      input.removeAttribute('aria-describedby');
+    }
+  };
+
+  const setStatus = (view: FormView, text: string, about: Quat | undefined) => {
+    view.status.textContent = text;
+    view.statusFor = about;
+    view.copyFallback.hidden = true;
+  };
+
+  const hasFocus = (view: FormView) => {
+    const active = (view.element.getRootNode() as Document | ShadowRoot).activeElement;
+    return !!active && view.element.contains(active);
+  };
+  /** A refused form keeps what was typed; an edited one too, unless another change overtook it while away. */
+  const keepsTyping = (view: FormView, q: Quat) =>
+    view.hasError || (view.dirty && (hasFocus(view) || view.shownFor === q));
+
+  let gimbalLockShown = false;
+  const showValues = (view: FormView, q: Quat, c: Conventions) => {
+    if (!keepsTyping(view, q)) {
+      view.dirty = false;
+      view.shownFor = q;
+      const texts = showText(view.form, q, c);
+      view.form.fields(c).forEach((field, i) => {
+        const { input } = view.rows.get(field.name)!;
+        if (input.value !== texts[i]) input.value = texts[i]!;
+        view.displayed.set(field.name, texts[i]!);
+      });
+    }
+    if (view.statusFor && view.statusFor !== q) setStatus(view, '', undefined);
+    const notes = view.form.notes(q, c);
+    const seen = new Set<string>();
+    for (const note of notes) {
+      seen.add(note.id);
+      let line = view.notes.get(note.id);
+      if (!line) {
+        line = element('p', { class: `note note-${note.id}` });
+        view.notes.set(note.id, line);
+        view.element.insertBefore(line, view.alert);
+      }
+      if (line.textContent !== note.text) line.textContent = note.text;
+      line.hidden = false;
+    }
+    for (const [id, line] of view.notes) if (!seen.has(id)) line.hidden = true;
+    if (view.form.id === 'euler') {
+      const lock = notes.find((n) => n.id === 'gimbal-lock');
+      if (lock && !gimbalLockShown) announce(lock.text);
+      gimbalLockShown = !!lock;
+    }
+  };
+
+  let frame = 0;
+  let relayout = true;
+  const refresh = () => {
+    frame = 0;
+    const q = store.get();
+    const c = conventions.get();
+    if (relayout) {
+      for (const view of views) layOut(view, c);
+      syncControl(conventionsBar, UNIT_SETTING.name, c.units);
+      presetSelect.value = presetOf(c)?.id ?? 'custom';
+      relayout = false;
+    }
+    for (const view of views) showValues(view, q, c);
+  };
+  const scheduleRefresh = () => {
+    if (frame === 0) frame = requestAnimationFrame(refresh);
+  };
+
+  // --- Changing -------------------------------------------------------------------------------------------
+  const commit = (view: FormView, result: { rotation: Quat; note?: string }) => {
+    for (const other of views) setStatus(other, '', undefined);
+    clearError(view);
+    view.dirty = false;
+    store.set(result.rotation);
+    if (result.note) setStatus(view, result.note, store.get());
+    // The store does not notify when the rotation is unchanged; the form still shows its normalized values.
+    scheduleRefresh();
+  };
+
+  for (const view of views) {
+    view.element.addEventListener(
+      'submit',
+      (event) => {
+        event.preventDefault();
+        if (readonly) return;
+        const c = conventions.get();
+        const fields = view.form.fields(c);
+        const texts = fields.map((f) => view.rows.get(f.name)!.input.value);
+        // Exactly what is shown for the current rotation: that rotation, bit for bit (the 6 decimals shown are not).
+        if (texts.every((text, i) => text === view.displayed.get(fields[i]!.name))) {
+          clearError(view);
+          view.dirty = false;
+          return;
+        }
+        try {
+          commit(view, readText(view.form, texts, c));
+        } catch (error) {
+          if (!(error instanceof RangeError)) throw error;
+          showError(view, error);
+        }
+      },
+      { signal },
+    );
+    view.element.addEventListener(
+      'paste',
+      (event) => {
+        if (readonly || !(event.target instanceof HTMLInputElement) || !view.rows.has(event.target.name)) return;
+        const numbers = findNumbers(event.clipboardData?.getData('text/plain') ?? '');
+        if (numbers.length < 2) return; // one number: the field's own paste
+        event.preventDefault();
+        const fields = view.form.fields(conventions.get());
+        if (numbers.length !== fields.length) {
+          showError(
+            view,
+            new FormInputError(
+              `The pasted text has ${numbers.length} numbers, but the ${view.form.title.toLowerCase()} takes ${fields.length} ` +
+                `(${fields.map((f) => f.what).join(', ')}), so nothing was filled in.`,
+              [],
+            ),
+          );
+          return;
+        }
+        clearError(view);
+        fields.forEach((field, i) => (view.rows.get(field.name)!.input.value = numbers[i]!));
+        view.dirty = true;
+        setStatus(view, 'Pasted: press Apply (or Enter) to use these numbers.', undefined);
+      },
+      { signal },
+    );
+    view.element.addEventListener(
+      'input',
+      (event) => {
+        if (event.target instanceof HTMLInputElement && view.rows.has(event.target.name)) view.dirty = true;
+      },
+      { signal },
+    );
+    for (const setting of view.form.settings) {
+      view.element.addEventListener(
+        'change',
+        (event) => {
+          const target = event.target as HTMLInputElement | HTMLSelectElement;
+          if (target.name !== setting.name) return;
+          conventions.set({ ...conventions.get(), [setting.key]: target.value });
+        },
+        { signal },
+      );
+    }
+  }
+
+  conventionsBar.addEventListener(
+    'change',
+    (event) => {
+      const target = event.target as HTMLInputElement | HTMLSelectElement;
+      if (target === presetSelect) {
+        const preset = CONVENTION_PRESETS.find((p) => p.id === presetSelect.value);
+        if (preset) conventions.set(preset.conventions);
+      } else if (target.name === UNIT_SETTING.name) {
+        conventions.set({ ...conventions.get(), units: target.value as Conventions['units'] });
+      }
+    },
+    { signal },
+  );
+
+  reset?.addEventListener(
     'click',
     () => {
-      matrixStatus.textContent = '';
-      store.set(IDENTITY_QUAT);
-      refresh(true);
-    },
-    { signal },
-  );
-  unitChoice.addEventListener(
-    'change',
-    () => {
-      refreshLabels();
-      refresh();
+      for (const view of views) {
+        clearError(view);
+        setStatus(view, '', undefined);
+        view.dirty = false;
+      }
+      store.set(options.resetRotation?.() ?? IDENTITY_QUAT);
+      scheduleRefresh();
     },
     { signal },
   );
 
-  if (options.readonly) {
-    views.forEach((view) => {
-      view.inputs.forEach((input) => (input.readOnly = true));
-      view.form.querySelectorAll('button').forEach((button) => (button.disabled = true));
-    });
-    reset.disabled = true;
-  }
-
-  refreshLabels();
-  const unsubscribe = store.listen(() => refresh());
-  refresh(true);
+  const unsubscribeRotation = store.listen(scheduleRefresh);
+  const unsubscribeConventions = conventions.listen(() => {
+    relayout = true;
+    scheduleRefresh();
+  });
+  refresh();
 
   return () => {
-    unsubscribe();
+    unsubscribeRotation();
+    unsubscribeConventions();
     controller.abort();
+    if (frame !== 0) cancelAnimationFrame(frame);
     root.replaceChildren();
   };
-}
-
-/** "Applied the nearest rotation: the largest change is r12, by 0.02." */
-function describeChange(typed: Mat3, applied: Mat3): string {
-  let worst = 0;
-  for (let i = 1; i < 9; i++) {
-    if (Math.abs(applied[i]! - typed[i]!) > Math.abs(applied[worst]! - typed[worst]!)) worst = i;
-  }
-  const change = Math.abs(applied[worst]! - typed[worst]!);
-  return `Applied the nearest rotation: the largest change is ${MATRIX_FIELD_NAMES[worst]!.slice(7)}, by ${change.toPrecision(3)}.`;
 }

@@ -1,0 +1,6 @@
+// Opened from disk (file://), the app's module script cannot load: say how to serve it instead. A classic script,
+// because module scripts are exactly what file:// pages may not load.
+if (location.protocol === 'file:') {
+  var notice = document.getElementById('served-over-http');
+  if (notice) notice.hidden = false;
+}
