@@ -1,6 +1,275 @@
+/**
+ * Euler angles in all 24 sequences, by one algorithm parametrized by axes, parity and frame (Shoemake, "Euler angle
+ * conversion", Graphics Gems IV, 1994), and the seed's functions as its 'xyz' case.
+ *
+ * Conventions: radians, one angle per letter, in letter order; R_x, R_y, R_z turn vectors right-handedly (./types.ts).
+ *   extrinsic 'abc' [α, β, γ]:  R = R_c(γ)·R_b(β)·R_a(α)   (about the fixed axes, a first)
+ *   intrinsic 'ABC' [α, β, γ]:  R = R_A(α)·R_B(β)·R_C(γ)   (about the turned axes, A first)
+ * This is SciPy's Rotation.from_euler. The seed's R = Rz(ψ)·Ry(θ)·Rx(φ) is 'xyz' [φ, θ, ψ]; 'ZYX' [ψ, θ, φ] is the same.
+ *
+ * The identities the algorithm rests on. Let i, j be the axes of the first two letters, k the third axis, and
+ * P = [e_i e_j e_k] (a permutation matrix; det P = +1 for the cyclic orders xyz, yzx, zxy, else −1).
+ * 1. Axes and parity: conjugation by P turns R_x(α) into R_i(det P·α), so with ε = det P
+ *      Tait–Bryan 'ijk':  R_k(γ)·R_j(β)·R_i(α) = P·Rz(εγ)·Ry(εβ)·Rx(εα)·Pᵀ
+ *      proper 'iji':      R_i(γ)·R_j(β)·R_i(α) = P·Rx(εγ)·Ry(εβ)·Rx(εα)·Pᵀ
+ *    Every sequence is one of two base sequences, 'xyz' and 'xyx', on the permuted matrix M = Pᵀ·R·P.
+ * 2. Frame: intrinsic 'ABC' [α, β, γ] is extrinsic 'cba' [γ, β, α] (the letters reversed), and equally, transposed,
+ *    Rᵀ = R_C(−γ)·R_B(−β)·R_A(−α) is extrinsic 'abc' [−α, −β, −γ]. The code uses the transposed form, which keeps the
+ *    first angle first: intrinsic reads Rᵀ (M = Pᵀ·Rᵀ·P) and flips ε. (Shoemake swaps the first and third angles.)
+ * So with ε = det P · (−1 if intrinsic), M_rs = R[at[3r + s]] (EulerParameters in ./eulerSequence.ts) is
+ *      M = Rz(εγ)·Ry(εβ)·Rx(εα)  (Tait–Bryan)    or    M = Rx(εγ)·Ry(εβ)·Rx(εα)  (proper),
+ * and the quaternion of R has the base quaternion's vector part times ε, at the same permuted places.
+ */
+
 import { quatToMatrix } from './quaternion';
-import { GIMBAL_LOCK_COS, type Euler, type EulerSolutions, type Mat3, type Quat } from './types';
+import { eulerParameters, type EulerParameters } from './eulerSequence';
+import { GIMBAL_LOCK_COS, type Euler, type EulerSequence, type EulerSolutions, type Mat3, type Quat, type Vec3 } from './types';
 import { requireFinite, requireRotation } from './validate';
+
+/** Both solutions of matrixToEulerSequence, angles in letter order. */
+export interface EulerSequenceSolutions {
+  /**
+   * solutions[0]: the middle angle in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper); the others in (−π, π].
+   * solutions[1]: the other branch, [α + π, π − β, γ + π] (Tait–Bryan) or [α + π, −β, γ + π] (proper), wrapped
+   * into (−π, π].
+   */
+  readonly solutions: readonly [Vec3, Vec3];
+  /**
+   * |cos β| ≤ GIMBAL_LOCK_COS (Tait–Bryan) or |sin β| ≤ GIMBAL_LOCK_COS (proper): the first and third axes (nearly)
+   * coincide, and only a combination of the first and third angles is determined (see gimbalLockCombination).
+   */
+  readonly gimbalLock: boolean;
+}
+
+/** At gimbal lock, the determined combination α + sign·γ of the first and third angles, wrapped into (−π, π]. */
+export interface GimbalLockCombination {
+  readonly sign: 1 | -1;
+  readonly value: number;
+}
+
+const PI = Math.PI;
+const TWO_PI = 2 * Math.PI;
+
+/**
+ * Below this, cos β (Tait–Bryan) or sin β (proper) is rounding noise: the entries that carry the first angle are
+ * noise too, so it is set to 0 (the third angle then carries the combination).
+ */
+const LOCK_NOISE = 4 * Number.EPSILON;
+
+const ORDINALS = ['1st', '2nd', '3rd'] as const;
+
+function requireAngles(angles: Vec3, p: EulerParameters): void {
+  if (Array.isArray(angles) && angles.length === 3) {
+    const a = angles[0], b = angles[1], c = angles[2];
+    if (typeof a === 'number' && typeof b === 'number' && typeof c === 'number' && Number.isFinite(a + b + c)) return;
+    // Finite angles whose sum overflows pass here.
+    for (let n = 0; n < 3; n++) {
+      requireFinite(angles[n]!, `The ${ORDINALS[n]} angle of '${p.sequence}' (about ${p.sequence[n]!.toLowerCase()})`);
+    }
+    return;
+  }
+  const it = Array.isArray(angles) ? `${angles.length} numbers` : ArrayBuffer.isView(angles) ? 'a typed array' : typeof angles;
+  throw new RangeError(`The angles of '${p.sequence}' must be an array of 3 numbers, one per letter, but they are ${it}.`);
+}
+
+/** Wraps an angle in (−3π, 3π) into (−π, π]. */
+function wrapAngle(a: number): number {
+  if (a > PI) return a - TWO_PI;
+  if (a <= -PI) return a + TWO_PI;
+  return a;
+}
+
+// ---------------------------------------------------------------------------------------------------------------------
+// The algorithm: angles → matrix, angles → quaternion, matrix → angles, for the parameters of any sequence.
+
+// Each base sequence has its own function, small enough for the JIT to inline (V8 inlines up to 460 bytes of bytecode).
+
+/** R of the angles [a, b, c] (letter order): the base matrix M with sines times ε, placed at M_rs = R[at[3r + s]]. */
+function anglesToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
+  return p.proper ? properToMatrix(a, b, c, p) : taitBryanToMatrix(a, b, c, p);
+}
+
+/** M = Rz(εc)·Ry(εb)·Rx(εa): the seed's eAngles2rotM, term for term. */
+function taitBryanToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
+  const e = p.sign, at = p.at;
+  const ca = Math.cos(a), sa = e * Math.sin(a);
+  const cb = Math.cos(b), sb = e * Math.sin(b);
+  const cc = Math.cos(c), sc = e * Math.sin(c);
+  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+  r[at[0]!] = cc * cb;
+  r[at[1]!] = cc * sb * sa - sc * ca;
+  r[at[2]!] = cc * sb * ca + sc * sa;
+  r[at[3]!] = sc * cb;
+  r[at[4]!] = sc * sb * sa + cc * ca;
+  r[at[5]!] = sc * sb * ca - cc * sa;
+  r[at[6]!] = -sb;
+  r[at[7]!] = cb * sa;
+  r[at[8]!] = cb * ca;
+  return r as unknown as Mat3;
+}
+
+/** M = Rx(εc)·Ry(εb)·Rx(εa). */
+function properToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
+  const e = p.sign, at = p.at;
+  const ca = Math.cos(a), sa = e * Math.sin(a);
+  const cb = Math.cos(b), sb = e * Math.sin(b);
+  const cc = Math.cos(c), sc = e * Math.sin(c);
+  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+  r[at[0]!] = cb;
+  r[at[1]!] = sb * sa;
+  r[at[2]!] = sb * ca;
+  r[at[3]!] = sc * sb;
+  r[at[4]!] = cc * ca - sc * cb * sa;
+  r[at[5]!] = -cc * sa - sc * cb * ca;
+  r[at[6]!] = -cc * sb;
+  r[at[7]!] = sc * ca + cc * cb * sa;
+  r[at[8]!] = cc * cb * ca - sc * sa;
+  return r as unknown as Mat3;
+}
+
+/** q of the angles [a, b, c] from half angles: the base quaternion, its vector part times ε at (i, j, k). */
+function anglesToQuat(a: number, b: number, c: number, p: EulerParameters): Quat {
+  const e = p.sign;
+  const ca = Math.cos(a / 2), sa = e * Math.sin(a / 2);
+  const cb = Math.cos(b / 2), sb = e * Math.sin(b / 2);
+  const cc = Math.cos(c / 2), sc = e * Math.sin(c / 2);
+  let w: number, x: number, y: number, z: number;
+  if (!p.proper) {
+    // qz(c) ⊗ qy(b) ⊗ qx(a).
+    w = cc * cb * ca + sc * sb * sa;
+    x = cc * cb * sa - sc * sb * ca;
+    y = cc * sb * ca + sc * cb * sa;
+    z = sc * cb * ca - cc * sb * sa;
+  } else {
+    // qx(c) ⊗ qy(b) ⊗ qx(a).
+    w = cc * cb * ca - sc * cb * sa;
+    x = cc * cb * sa + sc * cb * ca;
+    y = cc * sb * ca + sc * sb * sa;
+    z = sc * sb * ca - cc * sb * sa;
+  }
+  const q = [w, 0, 0, 0];
+  q[1 + p.i] = e * x;
+  q[1 + p.j] = e * y;
+  q[1 + p.k] = e * z;
+  return q as unknown as Quat;
+}
+
+/**
+ * Both solutions for a rotation m (not checked). In the base matrix M (entries m_rs below):
+ * - Tait–Bryan: cos β = ‖(m32, m33)‖ ≥ 0, β = atan2(−ε·m31, cos β), α = atan2(ε·m32, m33);
+ * - proper:     sin β = ‖(m12, m13)‖ ≥ 0, β = atan2(sin β, m11),     α = atan2(m12, ε·m13);
+ * never asin or acos, which lose half the digits near the ends of their range. Then γ comes from M·Rx(εα)ᵀ, which is
+ * Rz(εγ)·Ry(εβ) with middle column (−sin εγ, cos εγ, 0), or Rx(εγ)·Ry(εβ) with middle column (0, cos εγ, sin εγ):
+ * entries of size 1, so even near gimbal lock, where α is poorly determined, γ is chosen to match it and the angles
+ * reproduce m to rounding. Where cos β (sin β) is rounding noise, α = 0 and γ carries the combination.
+ */
+function matrixToAngles(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
+  return p.proper ? matrixToProper(m, p) : matrixToTaitBryan(m, p);
+}
+
+function matrixToTaitBryan(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
+  const e = p.sign, at = p.at;
+  const m12 = m[at[1]!]!, m13 = m[at[2]!]!, m22 = m[at[4]!]!, m23 = m[at[5]!]!;
+  const m31 = m[at[6]!]!, m32 = m[at[7]!]!, m33 = m[at[8]!]!;
+  const cosB = Math.sqrt(m32 * m32 + m33 * m33);
+  let a = 0, sinA = 0, cosA = 1;
+  if (cosB > LOCK_NOISE) {
+    a = wrapAngle(Math.atan2(e * m32, m33));
+    sinA = e * m32 / cosB;
+    cosA = m33 / cosB;
+  }
+  const b = Math.atan2(-e * m31, cosB);
+  const c = wrapAngle(Math.atan2(sinA * m13 - e * cosA * m12, cosA * m22 - e * sinA * m23));
+  return {
+    // Rk(γ + π)·Rj(π − β)·Ri(α + π) is the same rotation.
+    solutions: [
+      [a, b, c],
+      [wrapAngle(a + PI), wrapAngle(PI - b), wrapAngle(c + PI)],
+    ],
+    gimbalLock: cosB <= GIMBAL_LOCK_COS,
+  };
+}
+
+function matrixToProper(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
+  const e = p.sign, at = p.at;
+  const m11 = m[at[0]!]!, m12 = m[at[1]!]!, m13 = m[at[2]!]!, m22 = m[at[4]!]!, m23 = m[at[5]!]!;
+  const m32 = m[at[7]!]!, m33 = m[at[8]!]!;
+  const sinB = Math.sqrt(m12 * m12 + m13 * m13);
+  let a = 0, sinA = 0, cosA = 1;
+  if (sinB > LOCK_NOISE) {
+    a = wrapAngle(Math.atan2(m12, e * m13));
+    sinA = m12 / sinB;
+    cosA = e * m13 / sinB;
+  }
+  const b = Math.atan2(sinB, m11);
+  const c = wrapAngle(Math.atan2(e * cosA * m32 - sinA * m33, cosA * m22 - e * sinA * m23));
+  return {
+    // Ri(γ + π)·Rj(−β)·Ri(α + π) is the same rotation; 0 − β keeps +0 for β = 0 (and −π wraps to π).
+    solutions: [
+      [a, b, c],
+      [wrapAngle(a + PI), wrapAngle(0 - b), wrapAngle(c + PI)],
+    ],
+    gimbalLock: sinB <= GIMBAL_LOCK_COS,
+  };
+}
+
+// ---------------------------------------------------------------------------------------------------------------------
+// The sequence API
+
+/** R of Euler angles [α, β, γ] (radians, letter order) in any of the 24 sequences; any finite angles. */
+export function eulerSequenceToMatrix(angles: Vec3, sequence: EulerSequence): Mat3 {
+  const p = eulerParameters(sequence);
+  requireAngles(angles, p);
+  return anglesToMatrix(angles[0], angles[1], angles[2], p);
+}
+
+/** The quaternion of Euler angles (see eulerSequenceToMatrix), from half angles; not canonicalised. */
+export function eulerSequenceToQuat(angles: Vec3, sequence: EulerSequence): Quat {
+  const p = eulerParameters(sequence);
+  requireAngles(angles, p);
+  return anglesToQuat(angles[0], angles[1], angles[2], p);
+}
+
+/**
+ * Euler angles of a rotation matrix in a sequence, both solutions, and whether it is at gimbal lock.
+ * Throws RangeError unless m is a rotation (requireRotation) and the sequence one of the 24.
+ * At gimbal lock (|cos β| or |sin β| ≤ 1e-9) the first angle of solutions[0] is 0 where cos β (sin β) is at rounding
+ * level (≤ 4ε), as it is for every matrix built with β exactly at lock; above that the first angle is still carried
+ * by m and kept, so that both solutions reproduce m to rounding.
+ */
+export function matrixToEulerSequence(m: Mat3, sequence: EulerSequence): EulerSequenceSolutions {
+  const p = eulerParameters(sequence);
+  requireRotation(m);
+  return matrixToAngles(m, p);
+}
+
+/** Euler angles of a non-zero quaternion (see matrixToEulerSequence). Throws RangeError on a zero or non-finite q. */
+export function quatToEulerSequence(q: Quat, sequence: EulerSequence): EulerSequenceSolutions {
+  const p = eulerParameters(sequence);
+  return matrixToAngles(quatToMatrix(q), p);
+}
+
+/**
+ * The combination of the first and third angles that a rotation at gimbal lock still determines: α + sign·γ, its
+ * value wrapped into (−π, π]. The identities, in the base sequences (α' = εα, γ' = εγ, ε as above):
+ *   Tait–Bryan: Rz(γ')·Ry(±π/2)·Rx(α') depends only on α' ∓ γ' (the seed's φ − ψ at θ = +90°, φ + ψ at θ = −90°),
+ *               so sign = −ε·sgn(sin β);
+ *   proper:     Rx(γ')·Ry(0)·Rx(α') = Rx(α' + γ') and Rx(γ')·Ry(π)·Rx(α') = Rx(γ' − α')·Ry(π), so sign = sgn(cos β).
+ * Meant for a solution at lock; for any other it gives the combination of the lock nearest to its β.
+ * Throws RangeError for a sequence that is not one of the 24 or angles that are not 3 finite numbers.
+ */
+export function gimbalLockCombination(sequence: EulerSequence, solution: Vec3): GimbalLockCombination {
+  const p = eulerParameters(sequence);
+  requireAngles(solution, p);
+  const a = solution[0], b = solution[1], c = solution[2];
+  const sign: 1 | -1 = p.proper ? (Math.cos(b) >= 0 ? 1 : -1) : Math.sin(b) >= 0 ? (-p.sign as 1 | -1) : p.sign;
+  return { sign, value: wrapAngle((a + sign * c) % TWO_PI) };
+}
+
+// ---------------------------------------------------------------------------------------------------------------------
+// The seed's functions: the 'xyz' case, R = Rz(ψ)·Ry(θ)·Rx(φ), with the angles as an object.
+
+const XYZ = eulerParameters('xyz');
 
 function requireEuler(e: Euler): void {
   requireFinite(e.phi, 'The angle φ (phi, about x)');
@@ -8,76 +277,39 @@ function requireEuler(e: Euler): void {
   requireFinite(e.psi, 'The angle ψ (psi, about z)');
 }
 
-/** The seed's eAngles2rotM: R = Rz(psi) · Ry(theta) · Rx(phi), radians, any finite angles. */
+/** The seed's eAngles2rotM: R = Rz(psi)·Ry(theta)·Rx(phi), radians, any finite angles ('xyz' [phi, theta, psi]). */
 export function eulerToMatrix(e: Euler): Mat3 {
   requireEuler(e);
-  const cx = Math.cos(e.phi), sx = Math.sin(e.phi);
-  const cy = Math.cos(e.theta), sy = Math.sin(e.theta);
-  const cz = Math.cos(e.psi), sz = Math.sin(e.psi);
-  return [
-    cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,
-    sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
-    -sy, cy * sx, cy * cx,
-  ];
+  return anglesToMatrix(e.phi, e.theta, e.psi, XYZ);
 }
 
 /** qz(psi) ⊗ qy(theta) ⊗ qx(phi), from half angles: the same rotation as eulerToMatrix, not canonicalised. */
 export function eulerToQuat(e: Euler): Quat {
   requireEuler(e);
-  const cx = Math.cos(e.phi / 2), sx = Math.sin(e.phi / 2);
-  const cy = Math.cos(e.theta / 2), sy = Math.sin(e.theta / 2);
-  const cz = Math.cos(e.psi / 2), sz = Math.sin(e.psi / 2);
-  return [
-    cz * cy * cx + sz * sy * sx,
-    cz * cy * sx - sz * sy * cx,
-    cz * sy * cx + sz * cy * sx,
-    sz * cy * cx - cz * sy * sx,
-  ];
+  return anglesToQuat(e.phi, e.theta, e.psi, XYZ);
 }
 
-/** Wraps an angle in (−3π, 3π) into (−π, π]. */
-function wrapAngle(a: number): number {
-  if (a > Math.PI) return a - 2 * Math.PI;
-  if (a <= -Math.PI) return a + 2 * Math.PI;
-  return a;
+function toEulerSolutions(r: EulerSequenceSolutions): EulerSolutions {
+  const [s0, s1] = r.solutions;
+  return {
+    solutions: [
+      { phi: s0[0], theta: s0[1], psi: s0[2] },
+      { phi: s1[0], theta: s1[1], psi: s1[2] },
+    ],
+    gimbalLock: r.gimbalLock,
+  };
 }
-
-/** Below this, r32 and r33 are rounding noise: cos(theta) is 0 to working precision. */
-const COS_THETA_NOISE = 4 * Number.EPSILON;
 
 /**
- * Euler angles of a rotation matrix, both solutions (the seed's rotM2eAngles, with its second solution and flag).
- * Precondition: m is a rotation (checked, RangeError otherwise); no precondition on the precision of m.
- *
- * theta = atan2(−r31, cos theta) with cos theta = ‖(r32, r33)‖ ≥ 0, never asin(−r31), which loses half the digits
- * near ±90°; phi = atan2(r32, r33). Then psi comes from R·Rx(phi)ᵀ = Rz(psi)·Ry(theta), whose middle column is
- * (−sin psi, cos psi, 0): entries of size 1, so even near gimbal lock, where phi is poorly determined, psi is chosen to
- * match it and the angles reproduce m to rounding. At gimbal lock (cos theta at rounding level), phi = 0 and psi
- * carries phi ∓ psi.
+ * Euler angles of a rotation matrix, both solutions (the seed's rotM2eAngles, with its second solution and flag):
+ * matrixToEulerSequence(m, 'xyz'). Throws RangeError unless m is a rotation.
  */
 export function matrixToEuler(m: Mat3): EulerSolutions {
   requireRotation(m);
-  return matrixToEulerUnchecked(m);
-}
-
-function matrixToEulerUnchecked(m: Mat3): EulerSolutions {
-  const r12 = m[1], r13 = m[2], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
-  const cosTheta = Math.sqrt(r32 * r32 + r33 * r33);
-  let phi = 0, sinPhi = 0, cosPhi = 1;
-  if (cosTheta > COS_THETA_NOISE) {
-    phi = wrapAngle(Math.atan2(r32, r33));
-    sinPhi = r32 / cosTheta;
-    cosPhi = r33 / cosTheta;
-  }
-  const theta = Math.atan2(-r31, cosTheta);
-  const psi = wrapAngle(Math.atan2(sinPhi * r13 - cosPhi * r12, cosPhi * r22 - sinPhi * r23));
-  const first: Euler = { phi, theta, psi };
-  // Rz(psi + π)·Ry(π − theta)·Rx(phi + π) is the same rotation.
-  const second: Euler = { phi: wrapAngle(phi + Math.PI), theta: wrapAngle(Math.PI - theta), psi: wrapAngle(psi + Math.PI) };
-  return { solutions: [first, second], gimbalLock: cosTheta <= GIMBAL_LOCK_COS };
+  return toEulerSolutions(matrixToAngles(m, XYZ));
 }
 
 /** Euler angles of a non-zero quaternion (see matrixToEuler). Throws RangeError on a zero or non-finite q. */
 export function quatToEuler(q: Quat): EulerSolutions {
-  return matrixToEulerUnchecked(quatToMatrix(q));
+  return toEulerSolutions(matrixToAngles(quatToMatrix(q), XYZ));
 }

@@ -7,7 +7,26 @@
 export * from './types';
 export { arcballPoint, arcballRotation } from './arcball';
 export { DEFAULT_AXIS, axisAngleToMatrix, axisAngleToQuat, matrixToAxisAngle, quatToAxisAngle } from './axisAngle';
-export { eulerToMatrix, eulerToQuat, matrixToEuler, quatToEuler } from './euler';
+export {
+  eulerSequenceToMatrix,
+  eulerSequenceToQuat,
+  eulerToMatrix,
+  eulerToQuat,
+  gimbalLockCombination,
+  matrixToEuler,
+  matrixToEulerSequence,
+  quatToEuler,
+  quatToEulerSequence,
+  type EulerSequenceSolutions,
+  type GimbalLockCombination,
+} from './euler';
+export {
+  EULER_SEQUENCES,
+  describeEulerSequence,
+  parseEulerSequence,
+  type Axis,
+  type EulerSequenceDescription,
+} from './eulerSequence';
 export { matMultiply, matTranspose, matVec, matrixToQuat, nearestRotation } from './matrix';
 export {
   quatAngleBetween,

@@ -11,6 +11,7 @@
  * the conventions: gl-matrix quat is [x, y, z, w], matrices are column-major), so each ratio compares like with like.
  */
 import { GL, OURS, POOL_SIZE, THREE } from './pool';
+import { EULER_SEQUENCE_PAIRS } from './eulerSequencePairs';
 
 export { POOL_SIZE };
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
@@ -549,6 +550,7 @@ export const PAIRS: readonly Pair[] = [
       ),
     note: 'neither gl-matrix nor three.js has an arcball point function (three.js ArcballControls keeps its own private); the counterpart is the formula a user would inline: no validation, no overflow-safe norm.',
   },
+  ...EULER_SEQUENCE_PAIRS,
 ];
 
 /** Holroyd's m(x, y) as a user would write it: gl-matrix style, unchecked, plain Math.sqrt. */

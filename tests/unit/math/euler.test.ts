@@ -1,6 +1,7 @@
 /**
- * Euler angles: eulerToMatrix, eulerToQuat, matrixToEuler, quatToEuler.
+ * Euler angles: eulerToMatrix, eulerToQuat, matrixToEuler, quatToEuler, the seed's functions.
  * R = Rz(psi)·Ry(theta)·Rx(phi): turn by phi about x, then theta about y, then psi about z (fixed axes), radians.
+ * They are the 'xyz' case of the 24 sequences (./eulerSequence.test.ts), and give the seed's numbers bit for bit.
  */
 
 import fc from 'fast-check';
@@ -8,15 +9,20 @@ import { Euler as ThreeEuler, Matrix4, Quaternion } from 'three';
 import { afterAll, describe, expect, it } from 'vitest';
 import {
   GIMBAL_LOCK_COS,
+  eulerSequenceToMatrix,
+  eulerSequenceToQuat,
   eulerToMatrix,
   eulerToQuat,
   matrixToEuler,
+  matrixToEulerSequence,
   quatToEuler,
+  quatToEulerSequence,
   quatToMatrix,
   type Euler,
   type EulerSolutions,
   type Mat3,
   type Quat,
+  type Vec3,
 } from '../../../src/math';
 import {
   ERROR_BUDGET,
@@ -357,6 +363,127 @@ describe('quatToEuler', () => {
         const error = Math.max(...result.solutions.map((s) => maxEntryError(refEulerToMatrix(s), exactM)));
         return log.measure('quatToEuler (reproduces R(q))', error, q) <= ERROR_BUDGET;
       }),
+    );
+  });
+});
+
+// ---------------------------------------------------------------------------------------------------------------------
+// The seed's implementation before the 24 sequences (src/math/euler.ts at commit 3ce7b86), kept here as the oracle:
+// the app's links and tests depend on its exact numbers, so the new code must give them bit for bit.
+
+const seed = {
+  wrapAngle(a: number): number {
+    if (a > Math.PI) return a - 2 * Math.PI;
+    if (a <= -Math.PI) return a + 2 * Math.PI;
+    return a;
+  },
+  eulerToMatrix(e: Euler): Mat3 {
+    const cx = Math.cos(e.phi), sx = Math.sin(e.phi);
+    const cy = Math.cos(e.theta), sy = Math.sin(e.theta);
+    const cz = Math.cos(e.psi), sz = Math.sin(e.psi);
+    return [
+      cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,
+      sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
+      -sy, cy * sx, cy * cx,
+    ];
+  },
+  eulerToQuat(e: Euler): Quat {
+    const cx = Math.cos(e.phi / 2), sx = Math.sin(e.phi / 2);
+    const cy = Math.cos(e.theta / 2), sy = Math.sin(e.theta / 2);
+    const cz = Math.cos(e.psi / 2), sz = Math.sin(e.psi / 2);
+    return [
+      cz * cy * cx + sz * sy * sx,
+      cz * cy * sx - sz * sy * cx,
+      cz * sy * cx + sz * cy * sx,
+      sz * cy * cx - cz * sy * sx,
+    ];
+  },
+  matrixToEuler(m: Mat3): EulerSolutions {
+    const r12 = m[1], r13 = m[2], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
+    const cosTheta = Math.sqrt(r32 * r32 + r33 * r33);
+    let phi = 0, sinPhi = 0, cosPhi = 1;
+    if (cosTheta > 4 * Number.EPSILON) {
+      phi = seed.wrapAngle(Math.atan2(r32, r33));
+      sinPhi = r32 / cosTheta;
+      cosPhi = r33 / cosTheta;
+    }
+    const theta = Math.atan2(-r31, cosTheta);
+    const psi = seed.wrapAngle(Math.atan2(sinPhi * r13 - cosPhi * r12, cosPhi * r22 - sinPhi * r23));
+    const w = seed.wrapAngle;
+    return {
+      solutions: [{ phi, theta, psi }, { phi: w(phi + Math.PI), theta: w(Math.PI - theta), psi: w(psi + Math.PI) }],
+      gimbalLock: cosTheta <= GIMBAL_LOCK_COS,
+    };
+  },
+};
+
+/** Every number the same float64, −0 and +0 told apart. */
+function expectSameBits(actual: readonly number[], expected: readonly number[]): void {
+  expect(actual.length).toBe(expected.length);
+  actual.forEach((x, k) => {
+    if (!Object.is(x, expected[k])) throw new Error(`component ${k}: ${x} is not bit for bit ${expected[k]}`);
+  });
+}
+
+const flat = (r: EulerSolutions): number[] => [
+  ...r.solutions.flatMap((s) => [s.phi, s.theta, s.psi]),
+  r.gimbalLock ? 1 : 0,
+];
+const flatSequence = (r: ReturnType<typeof matrixToEulerSequence>): number[] => [...r.solutions.flat(), r.gimbalLock ? 1 : 0];
+const vec = (a: Euler): Vec3 => [a.phi, a.theta, a.psi];
+
+describe("the seed's functions are the 'xyz' case and keep their numbers bit for bit", () => {
+  const anyAngles = fc.oneof(
+    eulerAngles,
+    gimbalEulerAngles,
+    fc.record({ phi: uniform(-30, 30), theta: uniform(-30, 30), psi: uniform(-30, 30) }),
+    fc.record({ phi: fc.double({ noNaN: true, noDefaultInfinity: true }), theta: fc.double({ noNaN: true, noDefaultInfinity: true }), psi: fc.constant(0) }),
+  );
+
+  it('eulerToMatrix and eulerToQuat, and eulerSequenceToMatrix/Quat(…, "xyz")', () => {
+    fc.assert(
+      fc.property(anyAngles, (a) => {
+        expectSameBits(eulerToMatrix(a), seed.eulerToMatrix(a));
+        expectSameBits(eulerSequenceToMatrix(vec(a), 'xyz'), seed.eulerToMatrix(a));
+        expectSameBits(eulerToQuat(a), seed.eulerToQuat(a));
+        expectSameBits(eulerSequenceToQuat(vec(a), 'xyz'), seed.eulerToQuat(a));
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  const matrices: fc.Arbitrary<Mat3> = fc.oneof(
+    unitQuat.map(quatToMatrix),
+    gimbalEulerAngles.map(seed.eulerToMatrix),
+    eulerAngles.map(seed.eulerToMatrix),
+    // Exactly at lock, and the matrices with many zeros.
+    fc.tuple(uniform(-PI, PI), fc.boolean()).map(([a, up]): Mat3 => {
+      const c = Math.cos(a), s = Math.sin(a);
+      return up ? [0, s, c, 0, c, -s, -1, 0, 0] : [0, -s, -c, 0, c, -s, 1, 0, 0];
+    }),
+    fc.constantFrom(I, X90, Y90, Z90, CYCLE, X180, Z180),
+  );
+
+  it('matrixToEuler and quatToEuler, and matrixToEulerSequence/quatToEulerSequence(…, "xyz")', () => {
+    fc.assert(
+      fc.property(matrices, unitQuat, (m, q) => {
+        const expected = flat(seed.matrixToEuler(m));
+        expectSameBits(flat(matrixToEuler(m)), expected);
+        expectSameBits(flatSequence(matrixToEulerSequence(m, 'xyz')), expected);
+        const expectedQ = flat(seed.matrixToEuler(quatToMatrix(q)));
+        expectSameBits(flat(quatToEuler(q)), expectedQ);
+        expectSameBits(flatSequence(quatToEulerSequence(q, 'xyz')), expectedQ);
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it("'ZYX' [ψ, θ, φ] is the same rotation as the seed's [φ, θ, ψ] (to rounding: it is computed as Rᵀ)", () => {
+    fc.assert(
+      fc.property(anyAngles.filter((a) => Math.abs(a.phi) < 100 && Math.abs(a.theta) < 100), (a) => {
+        expect(maxEntryError(eulerSequenceToMatrix([a.psi, a.theta, a.phi], 'ZYX'), eulerToMatrix(a))).toBeLessThanOrEqual(1e-15);
+      }),
+      { numRuns: 500 },
     );
   });
 });
