@@ -11,6 +11,7 @@ import { connectView } from './scene/view';
 import type { ConventionsStore, RotationStore } from './store';
 import type { FormId } from './text/forms';
 import { connectAnnouncer, connectRotationAnnouncements } from './ui/announcer';
+import { connectCodeExport } from './ui/codeExport';
 import { connectPanel } from './ui/panel';
 
 export interface MountOptions {
@@ -45,6 +46,11 @@ export function mountArcball(store: RotationStore, conventions: ConventionsStore
         ...(options.resetRotation ? { resetRotation: options.resetRotation } : {}),
       }),
     );
+    if (!options.compact) {
+      const codeRoot = document.createElement('div');
+      options.panelRoot.append(codeRoot);
+      disposers.push(connectCodeExport(codeRoot, store, conventions));
+    }
   }
   const view = connectView(options.viewRoot, store, { readonly });
   disposers.push(view.dispose);
