@@ -28,6 +28,7 @@ export {
   type EulerSequenceDescription,
 } from './eulerSequence';
 export { matMultiply, matTranspose, matVec, matrixToQuat, nearestRotation } from './matrix';
+export { eulerStageAt, eulerStages, quatSlerp, type EulerStages, type EulerTurn } from './motion';
 export {
   quatAngleBetween,
   quatCanonical,

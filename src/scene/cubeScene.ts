@@ -1,7 +1,10 @@
 /**
- * The three.js objects: a labelled cube with its own axes, and the fixed world axes. Only a view of the rotation:
- * the caller sets `cube.quaternion` from the store before each render.
+ * The three.js objects: a labelled cube with its own axes (solid), and the fixed world axes (dashed). One scene serves
+ * every view: before each render the view passes its ViewDrawState to `prepare`. The world axes' letters are not in
+ * the scene: the view lays them out in HTML, outside the cube (see axisLabels.ts).
  */
+
+import type { Quat } from '../math';
 
 import {
   AmbientLight,
@@ -22,8 +25,6 @@ import {
   PerspectiveCamera,
   Scene,
   SRGBColorSpace,
-  Sprite,
-  SpriteMaterial,
   Vector3,
   type Texture,
 } from 'three';
@@ -42,20 +43,32 @@ const AXIS_COLORS = [0xd0302a, 0x2a9a3a, 0x2a5ad0] as const;
 
 /** Half the visible extent, in world units, of the smaller side of the view, at the cube's depth. */
 export const VIEW_HALF_EXTENT = 1.6;
+/** How far the world axes reach from the origin, world units. */
+export const WORLD_AXIS_LENGTH = 1.35;
 const CAMERA_DISTANCE = 6;
+
+/**
+ * What one view shows in one frame: everything the shared scene needs from the view. New things a view shows (an
+ * overlay, a second cube) are added here and applied in `prepare`.
+ */
+export interface ViewDrawState {
+  /** The cube's rotation, [w, x, y, z]. */
+  readonly rotation: Quat;
+  /** The drawing size, device pixels. */
+  readonly width: number;
+  readonly height: number;
+}
 
 function labelTexture(text: string, background: string, foreground: string, size = 256): Texture {
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = size;
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('This browser cannot draw text into a canvas (2D context unavailable).');
-  if (background !== 'transparent') {
-    ctx.fillStyle = background;
-    ctx.fillRect(0, 0, size, size);
-    ctx.strokeStyle = 'rgba(0,0,0,0.35)';
-    ctx.lineWidth = size * 0.04;
-    ctx.strokeRect(0, 0, size, size);
-  }
+  ctx.fillStyle = background;
+  ctx.fillRect(0, 0, size, size);
+  ctx.strokeStyle = 'rgba(0,0,0,0.35)';
+  ctx.lineWidth = size * 0.04;
+  ctx.strokeRect(0, 0, size, size);
   ctx.fillStyle = foreground;
   ctx.font = `bold ${Math.round(size * 0.42)}px system-ui, sans-serif`;
   ctx.textAlign = 'center';
@@ -71,8 +84,8 @@ export interface CubeScene {
   readonly camera: PerspectiveCamera;
   /** The object whose quaternion shows the rotation. */
   readonly cube: Group;
-  /** Fits the camera to a view of this size (CSS pixels), the smaller side showing ±VIEW_HALF_EXTENT. */
-  setViewSize(width: number, height: number): void;
+  /** Sets the scene up for one view's frame: the rotation, and the camera fitted to the view (smaller side ±VIEW_HALF_EXTENT). */
+  prepare(state: ViewDrawState): void;
   dispose(): void;
 }
 
@@ -105,24 +118,16 @@ export function createCubeScene(): CubeScene {
   }
   scene.add(cube);
 
-  // The fixed world axes (dashed), labelled x, y, z.
+  // The fixed world axes (dashed).
   const world = new Group();
-  ['x', 'y', 'z'].forEach((name, i) => {
-    const end = new Vector3().setComponent(i, 1.35);
+  [0, 1, 2].forEach((i) => {
+    const end = new Vector3().setComponent(i, WORLD_AXIS_LENGTH);
     const line = new Line(
       track(new BufferGeometry().setFromPoints([new Vector3(), end])),
       track(new LineDashedMaterial({ color: new Color(AXIS_COLORS[i]!).multiplyScalar(0.7), dashSize: 0.06, gapSize: 0.04 })),
     );
     line.computeLineDistances();
     world.add(line);
-    const sprite = new Sprite(
-      track(new SpriteMaterial({ map: track(labelTexture(name, 'transparent', '#333333', 64)), depthTest: false })),
-    );
-    sprite.position.copy(end).multiplyScalar(1.1);
-    // z points at the viewer at rest: keep its label off the +Z face's own label.
-    if (name === 'z') sprite.position.add(new Vector3(-0.22, -0.22, 0));
-    sprite.scale.setScalar(0.22);
-    world.add(sprite);
   });
   scene.add(world);
 
@@ -133,7 +138,8 @@ export function createCubeScene(): CubeScene {
     scene,
     camera,
     cube,
-    setViewSize(width, height) {
+    prepare({ rotation: [w, x, y, z], width, height }) {
+      cube.quaternion.set(x, y, z, w);
       const aspect = width / height;
       const halfHeight = aspect >= 1 ? VIEW_HALF_EXTENT : VIEW_HALF_EXTENT / aspect;
       camera.aspect = aspect;

@@ -1,52 +1,92 @@
 /**
- * The cube view: a 2D canvas in `container` that shows the store's rotation, drawn by the shared renderer.
- * Draws only when the rotation, the size or the drag overlay changes, at most once per animation frame.
- * The container carries data-quaternion="w,x,y,z" (full precision) for tests and course pages.
+ * The cube view: in `container`, one interactive element (the surface: focus, pointer and keys go to it) holding the
+ * drawing, the world axes' letters and the legend. Draws only when the rotation, the size or the drag overlay
+ * changes, at most once per animation frame. The container carries data-quaternion="w,x,y,z" (full precision) for
+ * tests and course pages; the surface's accessible description says the rotation in words.
  */
 
 import type { RotationStore } from '../store';
 import { formatNumberList } from '../text/numbers';
+import { createAxisLabels } from './axisLabels';
+import { rotationInWords } from './rotationWords';
 import { holdSharedRenderer } from './sharedRenderer';
 
 export interface CubeView {
-  readonly canvas: HTMLCanvasElement;
+  /** The element the user drags and focuses (role application, or img when read-only). */
+  readonly canvas: HTMLElement;
   /** Shows or hides the arcball circles drawn while dragging. */
   setDragOverlay(visible: boolean): void;
   dispose(): void;
 }
 
-export const CANVAS_LABEL = 'Cube view. Drag to turn the cube; or focus it and use the arrow keys (5° a press, 1° with Shift).';
-export const READONLY_CANVAS_LABEL = 'Cube view (read-only): it shows the rotation, and cannot be turned here.';
+export const VIEW_NAME = 'Cube view';
+export const READONLY_VIEW_NAME = 'Cube view (read-only)';
+export const VIEW_ROLE_DESCRIPTION = '3D rotation control';
+export const VIEW_HELP = 'Drag to turn it, or use the arrow keys: 5° a press, 1° with Shift.';
+export const READONLY_VIEW_HELP = 'It shows the rotation, and cannot be turned here.';
+export const NO_WEBGL_MESSAGE =
+  'The cube cannot be drawn here: this browser has no WebGL. The rotation still works, and the forms still convert it.';
+
+let nextId = 0;
 
 export function connectView(container: HTMLElement, store: RotationStore, { readonly = false } = {}): CubeView {
   const controller = new AbortController();
+  const surface = document.createElement('div');
+  surface.className = 'arcball-canvas';
+  surface.classList.toggle('readonly', readonly);
+  if (!readonly) surface.tabIndex = 0;
+  surface.setAttribute('role', readonly ? 'img' : 'application');
+  if (!readonly) surface.setAttribute('aria-roledescription', VIEW_ROLE_DESCRIPTION);
+  surface.setAttribute('aria-label', readonly ? READONLY_VIEW_NAME : VIEW_NAME);
+  const description = document.createElement('span');
+  description.id = `arcball-view-description-${++nextId}`;
+  description.hidden = true;
+  surface.setAttribute('aria-describedby', description.id);
+
   const canvas = document.createElement('canvas');
-  canvas.className = 'arcball-canvas';
-  canvas.tabIndex = readonly ? -1 : 0;
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', readonly ? READONLY_CANVAS_LABEL : CANVAS_LABEL);
-  canvas.classList.toggle('readonly', readonly);
-  container.append(canvas);
+  canvas.className = 'view-drawing';
   const context = canvas.getContext('2d');
   if (!context) throw new Error('This browser cannot draw into a canvas (2D context unavailable).');
+  const labels = createAxisLabels();
+  const message = document.createElement('p');
+  message.className = 'view-message';
+  message.textContent = NO_WEBGL_MESSAGE;
+  message.hidden = true;
+  surface.append(canvas, ...labels.elements, message, description);
+  container.append(surface);
 
   let cssWidth = 0;
   let cssHeight = 0;
+  let laidOut = '';
+  let described = '';
   let overlay = false;
   let frame = 0;
 
   const draw = () => {
     frame = 0;
+    const rotation = store.get();
+    const words = `${rotationInWords(rotation)}. ${readonly ? READONLY_VIEW_HELP : VIEW_HELP}`;
+    if (words !== described) description.textContent = described = words;
+    if (cssWidth === 0 || cssHeight === 0) return;
+    const size = `${cssWidth}×${cssHeight}`;
+    if (size !== laidOut) {
+      laidOut = size;
+      labels.layout(cssWidth, cssHeight);
+    }
     const dpr = window.devicePixelRatio || 1;
     const width = Math.max(1, Math.round(cssWidth * dpr));
     const height = Math.max(1, Math.round(cssHeight * dpr));
-    if (cssWidth === 0 || cssHeight === 0) return;
     if (canvas.width !== width || canvas.height !== height) {
       canvas.width = width;
       canvas.height = height;
     }
-    renderer.draw({ context, width, height }, store.get());
-    if (overlay) drawArcballCircles(context, width, height);
+    const result = renderer.draw({ context }, { rotation, width, height });
+    const unavailable = result === 'unavailable';
+    if (unavailable !== !message.hidden) {
+      message.hidden = !unavailable;
+      surface.classList.toggle('view-no-webgl', unavailable);
+    }
+    if (result === 'drawn' && overlay) drawArcballCircles(context, width, height);
   };
   const invalidate = () => {
     if (frame === 0) frame = requestAnimationFrame(draw);
@@ -59,7 +99,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
     cssHeight = entry.contentRect.height;
     invalidate();
   });
-  resizeObserver.observe(canvas);
+  resizeObserver.observe(surface);
   // devicePixelRatio changes (zoom, another screen) do not always resize the element.
   const watchPixelRatio = () => {
     matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener(
@@ -79,7 +119,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   });
 
   return {
-    canvas,
+    canvas: surface,
     setDragOverlay(visible) {
       if (visible === overlay) return;
       overlay = visible;
@@ -91,7 +131,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
       resizeObserver.disconnect();
       if (frame !== 0) cancelAnimationFrame(frame);
       renderer.release();
-      canvas.remove();
+      surface.remove();
       delete container.dataset['quaternion'];
     },
   };

@@ -1,6 +1,6 @@
 /**
- * What the cube looks like: the face in front has its colour (+X red, +Y green, +Z blue, −Z yellow), read from the
- * canvas's own pixels. Lighting changes the shade, so each check asks only which channels dominate.
+ * What the cube looks like: the face in front has its colour (+X red, +Y green, +Z blue, −Z yellow), read from a
+ * screenshot of the view. Lighting changes the shade, so each check asks only which channels dominate.
  * The sample patch is at (0.2 R, 0.2 R) up and right of the centre: on the front face, clear of its label, of the
  * cube's own axes and of the world axes and their labels.
  */
@@ -8,6 +8,7 @@
 import { applyForm, cubeCanvas, openApp } from './support/app';
 import { colourAt, drawnFraction, type Rgba } from './support/canvas';
 import { expect, test } from './support/fixtures';
+import { isDrawn, isFaceColour } from './support/pixels';
 
 const SAMPLE = [0.2, 0.2] as const;
 
@@ -27,15 +28,18 @@ test.beforeEach(async ({ page }) => {
   await openApp(page);
 });
 
-test('the canvas is drawn: not blank, with transparent corners around the cube', async ({ page }) => {
+test('the view is drawn: not blank, with the background at its corners', async ({ page }) => {
   const canvas = cubeCanvas(page);
   await expect.poll(() => drawnFraction(canvas)).toBeGreaterThan(0.05);
   await expect.poll(() => drawnFraction(canvas)).toBeLessThan(0.9);
-  // Far corner of the view: nothing there (the page's background shows through).
-  await expect.poll(async () => (await colourAt(canvas, -0.95, -0.95)).a).toBe(0);
-  const size = await canvas.evaluate((el) => [(el as HTMLCanvasElement).width, (el as HTMLCanvasElement).height]);
+  // Far corner of the view: nothing drawn there (the view's background shows).
+  expect(isDrawn(await colourAt(canvas, -0.95, -0.95))).toBe(false);
+  const size = await canvas.evaluate((el) => {
+    const drawing = el.querySelector('canvas')!;
+    return [drawing.width, drawing.height];
+  });
   const box = await canvas.boundingBox();
-  // One canvas pixel per device pixel (device scale factor 1 here).
+  // One drawing pixel per device pixel (device scale factor 1 here).
   expect(size[0]).toBe(Math.round(box!.width));
   expect(size[1]).toBe(Math.round(box!.height));
 });
@@ -43,7 +47,7 @@ test('the canvas is drawn: not blank, with transparent corners around the cube',
 test('at the identity the +Z face (blue) is in front', async ({ page }) => {
   await expect.poll(async () => lead(await frontColour(page), 'b')).toBeGreaterThan(60);
   const c = await frontColour(page);
-  expect(c.a, `the front face is ${describe(c)}`).toBe(255);
+  expect(isFaceColour(c), `the front face is ${describe(c)}`).toBe(true);
   // The exact centre is blue too (the face, or the blue z axes that point at the viewer).
   await expect.poll(async () => lead(await colourAt(cubeCanvas(page), 0, 0, 1), 'b')).toBeGreaterThan(40);
 });

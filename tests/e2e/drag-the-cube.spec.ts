@@ -7,7 +7,7 @@
 
 import { arcballPoint, arcballRotation, quatMultiply, quatNormalize, type Quat } from '../../src/math';
 import { cubeCanvas, expectFields, expectRotation, field, openApp } from './support/app';
-import { arcballCircleAlpha, canvasBox, drag, type Drag } from './support/canvas';
+import { arcballCircleContrast, canvasBox, drag, type Drag } from './support/canvas';
 import { cubeView, expect, test } from './support/fixtures';
 import { DEG, hamilton, quatAbout, type Quat4 } from '../support/rotation';
 
@@ -107,10 +107,10 @@ test('a drag after a typed rotation turns from that rotation', async ({ page }) 
 
 test('while dragging the arcball circle is drawn; after the drag it is not', async ({ page }) => {
   const canvas = cubeCanvas(page);
-  await expect.poll(() => arcballCircleAlpha(canvas)).toBe(0);
+  await expect.poll(() => arcballCircleContrast(canvas)).toBeLessThan(5);
   const d = await drag(page, canvas, CENTRE, [0.2, 0.1], { release: false });
-  await expect.poll(() => arcballCircleAlpha(canvas)).toBeGreaterThan(40);
+  await expect.poll(() => arcballCircleContrast(canvas)).toBeGreaterThan(40);
   await page.mouse.up();
-  await expect.poll(() => arcballCircleAlpha(canvas)).toBe(0);
+  await expect.poll(() => arcballCircleContrast(canvas)).toBeLessThan(5);
   await expectRotation(page, afterDrag(d), 1e-12);
 });

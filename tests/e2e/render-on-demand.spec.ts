@@ -3,10 +3,12 @@
  * requestAnimationFrame is counted from before the app starts.
  */
 
+import { cubeCanvas } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
 
 declare global {
   interface Window {
+    /** rAF callbacks waiting, and animation frames in which any ran. */
     __frames: { pending: number; ran: number; waitTwoFrames(): Promise<void> };
   }
 }
@@ -25,10 +27,13 @@ test.beforeEach(async ({ page }) => {
       waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
     };
     window.__frames = frames;
+    // Frames, not callbacks: the view and the panel may each have one in the same frame (same timestamp).
+    let lastTime = -1;
     window.requestAnimationFrame = (callback) => {
       const id = request((time) => {
         pending.delete(id);
-        frames.ran++;
+        if (time !== lastTime) frames.ran++;
+        lastTime = time;
         callback(time);
       });
       pending.add(id);
@@ -59,7 +64,7 @@ test.describe('drawing on demand', () => {
     await page.goto('./');
     await expect.poll(async () => (await frames(page)).pending).toBe(0);
     const before = await frames(page);
-    await page.getByRole('img', { name: /cube view/i }).press('ArrowRight');
+    await cubeCanvas(page).press('ArrowRight');
     await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
     await expect.poll(async () => (await frames(page)).pending).toBe(0);
     await page.evaluate(() => window.__frames.waitTwoFrames());

@@ -5,6 +5,7 @@
 
 import { expect, test } from './support/fixtures';
 import { dragAcross, rotationDistance, webglContextProblems } from './support/embedding';
+import { cubeSurface } from './support/canvas';
 import { cubeProblem, readViewerPixels } from './support/pixels';
 
 test('thirty <arcball-viewer> elements all show their cube, stay interactive, and lose no WebGL context', async ({
@@ -33,28 +34,28 @@ test('thirty <arcball-viewer> elements all show their cube, stay interactive, an
   for (let i = 0; i < 30; i++) {
     const v = viewers.nth(i);
     await v.scrollIntoViewIfNeeded();
-    await expect(v.getByRole('img', { name: /^Cube view/ })).toBeVisible();
+    await expect(cubeSurface(v)).toBeVisible();
   }
   await page.locator('iframe').last().scrollIntoViewIfNeeded();
 
-  // Every one shows its cube, read from the canvas in its shadow root.
+  // Every one shows its cube, read from a screenshot of its own view.
   await expect
     .poll(async () => {
       const pixels = await readViewerPixels(page, '#thirty arcball-viewer');
       return pixels.flatMap((p, i) => {
-        const problem = p ? cubeProblem(p) : 'no canvas';
+        const problem = cubeProblem(p);
         return problem ? [`viewer ${i}: ${problem}`] : [];
       });
     })
     .toEqual([]);
   // The one with the panel too.
-  await expect.poll(async () => (await readViewerPixels(page, '#with-panel')).map((p) => (p ? cubeProblem(p) : 'no canvas'))).toEqual(['']);
+  await expect.poll(async () => (await readViewerPixels(page, '#with-panel')).map((p) => cubeProblem(p))).toEqual(['']);
 
   // A late one is still interactive: a drag turns it (and only it).
   const late = viewers.nth(27);
   const before = await late.evaluate((el) => (el as HTMLElement & { quaternion: number[] }).quaternion);
   const neighbour = await viewers.nth(26).evaluate((el) => (el as HTMLElement & { quaternion: number[] }).quaternion);
-  await dragAcross(page, late.getByRole('img', { name: /^Cube view/ }), 70, 30);
+  await dragAcross(page, cubeSurface(late), 70, 30);
   await expect
     .poll(async () => rotationDistance(await late.evaluate((el) => (el as HTMLElement & { quaternion: number[] }).quaternion), before))
     .toBeGreaterThan(0.01);
@@ -68,7 +69,7 @@ test('thirty <arcball-viewer> elements all show their cube, stay interactive, an
 
   // The first one, scrolled back to, too.
   const first = viewers.nth(0);
-  await dragAcross(page, first.getByRole('img', { name: /^Cube view/ }), -70, 30);
+  await dragAcross(page, cubeSurface(first), -70, 30);
   await expect.poll(() => first.evaluate((el) => (el as HTMLElement & { quaternion: number[] }).quaternion)).not.toEqual([1, 0, 0, 0]);
 
   // No WebGL context trouble (too many contexts, a context lost); SwiftShader's ReadPixels note is allowed.

@@ -46,8 +46,9 @@ export function field(page: Page, name: string): Locator {
   return page.locator(`form input[name="${name}"]`);
 }
 
+/** The cube's interactive surface: role application, named "Cube view". */
 export function cubeCanvas(page: Page): Locator {
-  return page.getByRole('img', { name: /^Cube view/ });
+  return page.getByRole('application', { name: /^Cube view/ });
 }
 
 /** Opens the app and waits until it shows the identity. */

@@ -1,9 +1,12 @@
 /**
- * The cube canvas as the pointer and the eye see it: where a point of the arcball is on the page (CSS px, as the
- * app maps pointer positions), mouse drags at exact positions, and the canvas's own pixels.
+ * The cube's surface as the pointer and the eye see it: where a point of the arcball is on the page (CSS px, as the
+ * app maps pointer positions), mouse drags at exact positions, and the colours shown at arcball coordinates.
  */
 
-import type { Locator, Page } from '@playwright/test';
+import type { FrameLocator, Locator, Page } from '@playwright/test';
+import { isDrawn, luma, picture, pixel, type Picture, type Rgba } from './pixels';
+
+export type { Rgba } from './pixels';
 
 export interface CanvasBox {
   readonly left: number;
@@ -70,61 +73,62 @@ export async function drag(
   return { from: a, to: b, box };
 }
 
-export interface Rgba {
-  readonly r: number;
-  readonly g: number;
-  readonly b: number;
-  readonly a: number;
+/**
+ * The cube's surface in `scope` (a page, a frame or an element): the interactive "Cube view" (role application), or
+ * the read-only one (role img).
+ */
+export function cubeSurface(scope: Page | FrameLocator | Locator): Locator {
+  return scope
+    .getByRole('application', { name: /^Cube view/ })
+    .or(scope.getByRole('img', { name: /^Cube view \(read-only\)/ }));
 }
 
 /**
- * The canvas's pixel colour around arcball coordinates (x, y) (x right, y up, in units of R), averaged over a
- * (2·spread + 1)² patch of device pixels.
+ * The colour the view shows around arcball coordinates (x, y) (x right, y up, in units of R), averaged over a
+ * (2·spread + 1)² patch of pixels, from a screenshot of the view.
  */
-export async function colourAt(canvas: Locator, x: number, y: number, spread = 2): Promise<Rgba> {
-  return canvas.evaluate(
-    (el, [x, y, spread]) => {
-      const c = el as HTMLCanvasElement;
-      const radius = Math.min(c.width, c.height) / 2;
-      const px = Math.round(c.width / 2 + x * radius);
-      const py = Math.round(c.height / 2 - y * radius);
-      const size = 2 * spread + 1;
-      const data = c.getContext('2d')!.getImageData(px - spread, py - spread, size, size).data;
-      const sum = [0, 0, 0, 0];
-      for (let i = 0; i < data.length; i++) sum[i % 4]! += data[i]!;
-      const n = size * size;
-      return { r: sum[0]! / n, g: sum[1]! / n, b: sum[2]! / n, a: sum[3]! / n };
-    },
-    [x, y, spread] as const,
-  );
+export async function colourAt(view: Locator, x: number, y: number, spread = 2): Promise<Rgba> {
+  return colourIn(await picture(view), x, y, spread);
 }
 
-/** The fraction of the canvas's pixels that are drawn on (alpha > 0); 0 for a blank or zero-size canvas. */
-export async function drawnFraction(canvas: Locator): Promise<number> {
-  return canvas.evaluate((el) => {
-    const c = el as HTMLCanvasElement;
-    if (c.width === 0 || c.height === 0) return 0;
-    const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-    let drawn = 0;
-    for (let i = 3; i < data.length; i += 4) if (data[i]! > 0) drawn++;
-    return drawn / (c.width * c.height);
-  });
+/** colourAt, in a picture already taken. */
+export function colourIn(p: Picture, x: number, y: number, spread = 2): Rgba {
+  const radius = Math.min(p.width, p.height) / 2;
+  const px = Math.round(p.width / 2 + x * radius);
+  const py = Math.round(p.height / 2 - y * radius);
+  const sum = [0, 0, 0, 0];
+  for (let dy = -spread; dy <= spread; dy++) {
+    for (let dx = -spread; dx <= spread; dx++) {
+      const c = pixel(p, px + dx, py + dy);
+      sum[0]! += c.r;
+      sum[1]! += c.g;
+      sum[2]! += c.b;
+      sum[3]! += c.a;
+    }
+  }
+  const n = (2 * spread + 1) ** 2;
+  return { r: sum[0]! / n, g: sum[1]! / n, b: sum[2]! / n, a: sum[3]! / n };
+}
+
+/** The fraction of the view's pixels that are drawn on (a colour or darker than the background wash). */
+export async function drawnFraction(view: Locator): Promise<number> {
+  const p = await picture(view);
+  let drawn = 0;
+  for (let y = 0; y < p.height; y++) for (let x = 0; x < p.width; x++) if (isDrawn(pixel(p, x, y))) drawn++;
+  return drawn / (p.width * p.height);
 }
 
 /**
- * The largest alpha on the arcball circle (radius R) at its leftmost point, where neither the cube nor the world axes
- * reach: above 0 only while the circle is drawn.
+ * How much darker (luma, 0 … 255) the view is on the arcball circle (radius R) at its leftmost point than 8 px
+ * further in, where neither the cube, the world axes nor the letters reach: above 0 only while the circle is drawn.
  */
-export async function arcballCircleAlpha(canvas: Locator): Promise<number> {
-  return canvas.evaluate((el) => {
-    const c = el as HTMLCanvasElement;
-    const radius = Math.min(c.width, c.height) / 2;
-    const lineWidth = Math.max(1, radius / 150);
-    const x = Math.round(c.width / 2 - radius + lineWidth / 2);
-    const y = Math.round(c.height / 2);
-    const data = c.getContext('2d')!.getImageData(x - 2, y - 2, 5, 5).data;
-    let alpha = 0;
-    for (let i = 3; i < data.length; i += 4) alpha = Math.max(alpha, data[i]!);
-    return alpha;
-  });
+export async function arcballCircleContrast(view: Locator): Promise<number> {
+  const p = await picture(view);
+  const radius = Math.min(p.width, p.height) / 2;
+  const lineWidth = Math.max(1, radius / 150);
+  const x = Math.round(p.width / 2 - radius + lineWidth / 2);
+  const y = Math.round(p.height / 2);
+  let darkest = 255;
+  for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) darkest = Math.min(darkest, luma(pixel(p, x + dx, y + dy)));
+  return luma(pixel(p, x + 8, y)) - darkest;
 }

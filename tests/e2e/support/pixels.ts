@@ -1,39 +1,79 @@
 /**
- * Reading what a cube canvas actually shows. The views are 2D canvases (the shared WebGL renderer copies its pixels
- * into each), so getImageData on them reads the cube as the user sees it, whatever the page's CSS says.
+ * Reading what a cube view shows, as the user sees it: an element screenshot (what the browser composited: the
+ * drawing, whether a 2D or a WebGL canvas, with the letters, the legend and the background over and under it),
+ * decoded in Node with pngjs. The view's background is a light grey wash (#ffffff … #e9edf5); the cube's faces are
+ * saturated colours, its edges dark.
  */
 
 import type { Locator, Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { cubeSurface } from './canvas';
 
-export interface CanvasPixels {
-  /** The canvas' drawing buffer size (device pixels). */
+export interface Picture {
+  /** CSS px at device scale factor 1 (the tests' setting), so also device pixels. */
   readonly width: number;
   readonly height: number;
-  /** Pixels with any opacity, out of width·height. */
-  readonly opaque: number;
+  /** RGBA, row by row from the top left. */
+  readonly data: Uint8Array;
+}
+
+export interface Rgba {
+  readonly r: number;
+  readonly g: number;
+  readonly b: number;
+  readonly a: number;
+}
+
+/** The element's screenshot, decoded. */
+export async function picture(target: Locator): Promise<Picture> {
+  const png = PNG.sync.read(await target.screenshot({ animations: 'disabled', caret: 'hide' }));
+  return { width: png.width, height: png.height, data: png.data };
+}
+
+export function pixel(p: Picture, x: number, y: number): Rgba {
+  const i = 4 * (Math.round(y) * p.width + Math.round(x));
+  return { r: p.data[i]!, g: p.data[i + 1]!, b: p.data[i + 2]!, a: p.data[i + 3]! };
+}
+
+/** max − min of the channels: 0 for greys; the face colours have 100 or more. */
+export function saturation(c: Rgba): number {
+  return Math.max(c.r, c.g, c.b) - Math.min(c.r, c.g, c.b);
+}
+
+/** Rec. 709 luma, 0 … 255. */
+export function luma(c: Rgba): number {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
+
+/** Drawn on: a saturated colour or clearly darker than the background wash (whose darkest is #e9edf5, luma 236). */
+export function isDrawn(c: Rgba): boolean {
+  return saturation(c) >= 30 || luma(c) < 200;
+}
+
+/** A face colour: saturated, and neither the labels' white or dark text nor the edges. */
+export function isFaceColour(c: Rgba): boolean {
+  return saturation(c) >= 60;
+}
+
+export interface CanvasPixels {
+  readonly width: number;
+  readonly height: number;
+  /** Pixels drawn on (isDrawn), out of width·height. */
+  readonly drawn: number;
   /**
-   * Pixels in the centre square with a saturated colour: a face of the cube. The square's side is a fifth of the
-   * canvas' smaller side; the cube (a unit cube seen with ±1.6 units across the smaller side) covers it at any
-   * rotation, since even its inscribed ball projects to a disc of radius 0.156 of that side.
+   * Pixels in the centre square in a face colour. The square's side is a fifth of the view's smaller side; the cube
+   * (a unit cube seen with ±1.6 units across the smaller side) covers it at any rotation, since even its inscribed
+   * ball projects to a disc of radius 0.156 of that side.
    */
-  readonly centreSaturated: number;
+  readonly centreFace: number;
   /** Pixels in that centre square. */
   readonly centreTotal: number;
 }
 
-/**
- * Runs in the page: counts the canvas' non-transparent pixels and the saturated ones in its centre. Self-contained
- * (it is serialized into the page). A pixel counts as saturated when it is opaque and its channels differ by at
- * least 60 of 255 (the face colours differ by 100 or more; white labels, black edges and grey shading do not).
- */
-export function measureCanvas(canvas: HTMLCanvasElement): CanvasPixels {
-  const { width, height } = canvas;
-  if (width === 0 || height === 0) return { width, height, opaque: 0, centreSaturated: 0, centreTotal: 0 };
-  const context = canvas.getContext('2d');
-  if (!context) throw new Error('The cube canvas has no 2D context.');
-  const data = context.getImageData(0, 0, width, height).data;
-  let opaque = 0;
-  let centreSaturated = 0;
+export function measurePicture(p: Picture): CanvasPixels {
+  const { width, height } = p;
+  let drawn = 0;
+  let centreFace = 0;
   let centreTotal = 0;
   const half = Math.max(1, Math.round(Math.min(width, height) * 0.1));
   const x0 = Math.round(width / 2) - half;
@@ -42,37 +82,33 @@ export function measureCanvas(canvas: HTMLCanvasElement): CanvasPixels {
   const y1 = Math.round(height / 2) + half;
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
-      const i = 4 * (y * width + x);
-      const r = data[i]!;
-      const g = data[i + 1]!;
-      const b = data[i + 2]!;
-      const a = data[i + 3]!;
-      if (a > 0) opaque++;
+      const c = pixel(p, x, y);
+      if (isDrawn(c)) drawn++;
       if (x >= x0 && x < x1 && y >= y0 && y < y1) {
         centreTotal++;
-        if (a === 255 && Math.max(r, g, b) - Math.min(r, g, b) >= 60) centreSaturated++;
+        if (isFaceColour(c)) centreFace++;
       }
     }
   }
-  return { width, height, opaque, centreSaturated, centreTotal };
+  return { width, height, drawn, centreFace, centreTotal };
 }
 
-/** The pixels of the canvas `canvas` points at (in the page, a frame or a shadow root). */
-export async function readCanvasPixels(canvas: Locator): Promise<CanvasPixels> {
-  return canvas.evaluate(measureCanvas);
+/** What the cube view `view` (the cube's surface, or any element showing exactly the view) shows. */
+export async function readCanvasPixels(view: Locator): Promise<CanvasPixels> {
+  return measurePicture(await picture(view));
 }
 
 /**
  * Why the pixels do not show a cube, or '' when they do: the cube's silhouette (at least a face, 0.098 of the
- * smaller side squared) must be covered, and at least a quarter of the centre square must be in a face colour (the
+ * smaller side squared) must be drawn, and at least a quarter of the centre square must be in a face colour (the
  * rest is the labels' text, the edges and the axes).
  */
 export function cubeProblem(p: CanvasPixels): string {
-  if (p.width === 0 || p.height === 0) return `the canvas is ${p.width}×${p.height}`;
+  if (p.width === 0 || p.height === 0) return `the view is ${p.width}×${p.height}`;
   const side = Math.min(p.width, p.height);
-  if (p.opaque < 0.07 * side * side) return `only ${p.opaque} of ${p.width}×${p.height} pixels are drawn`;
-  if (p.centreSaturated < 0.25 * p.centreTotal) {
-    return `only ${p.centreSaturated} of the ${p.centreTotal} centre pixels have a face colour`;
+  if (p.drawn < 0.07 * side * side) return `only ${p.drawn} of ${p.width}×${p.height} pixels are drawn`;
+  if (p.centreFace < 0.25 * p.centreTotal) {
+    return `only ${p.centreFace} of the ${p.centreTotal} centre pixels have a face colour`;
   }
   return '';
 }
@@ -81,17 +117,11 @@ export function showsCube(p: CanvasPixels): boolean {
   return cubeProblem(p) === '';
 }
 
-/** The pixels of every <arcball-viewer> matched by `selector`, read from the canvas in each one's shadow root. */
-export async function readViewerPixels(page: Page, selector: string): Promise<(CanvasPixels | null)[]> {
-  return page.evaluate(
-    ({ selector, measure }) => {
-      // eslint-disable-next-line @typescript-eslint/no-implied-eval -- the measuring function, passed as source text
-      const fn = new Function(`return (${measure})`)() as (c: HTMLCanvasElement) => unknown;
-      return [...document.querySelectorAll(selector)].map((el) => {
-        const canvas = el.shadowRoot?.querySelector('canvas');
-        return canvas ? fn(canvas) : null;
-      });
-    },
-    { selector, measure: measureCanvas.toString() },
-  ) as Promise<(CanvasPixels | null)[]>;
+/** The pixels of every <arcball-viewer> matched by `selector`, each from a screenshot of its own cube. */
+export async function readViewerPixels(page: Page, selector: string): Promise<CanvasPixels[]> {
+  const viewers = page.locator(selector);
+  const count = await viewers.count();
+  const out: CanvasPixels[] = [];
+  for (let i = 0; i < count; i++) out.push(await readCanvasPixels(cubeSurface(viewers.nth(i))));
+  return out;
 }

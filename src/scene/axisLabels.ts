@@ -1,0 +1,97 @@
+/**
+ * The world axes' letters and the legend (solid: the cube's axes; dashed: the world axes), as HTML over the drawing:
+ * text stays sharp and readable at any size, takes the system colours in forced-colors mode, and costs no draw call.
+ * The camera never moves, so the world axes always project to the same place: x ends right of the centre and y
+ * above it, at WORLD_AXIS_LENGTH / VIEW_HALF_EXTENT of R (half the view's smaller side); z points at the viewer, so
+ * its letter (with ⊙, "out of the screen") sits down and left, as z is drawn in textbooks.
+ *
+ * Nothing here may cover the cube: everything the scene draws of the cube lies within CUBE_REACH·R of the centre.
+ */
+
+import { VIEW_HALF_EXTENT, WORLD_AXIS_LENGTH } from './cubeScene';
+
+/**
+ * How far from the centre the cube and its own axes can reach on screen, in units of R: the axes' tips (length 0.95
+ * from the centre, seen from 6 units away) project at most 0.633 R out; the cube's bounding sphere to 0.547 R.
+ */
+export const CUBE_REACH = 0.65;
+/** Below this smaller side (CSS px) the legend uses its short words. */
+export const SMALL_VIEW_PX = 250;
+/** The letters are never smaller than this (CSS px), whatever the view's size. */
+export const MIN_LETTER_PX = 12;
+const MAX_LETTER_PX = 18;
+const GAP_PX = 3;
+
+export interface AxisLabels {
+  /** The letters and the legend; decorative (aria-hidden): the view's description says the rotation in words. */
+  readonly elements: readonly HTMLElement[];
+  /** Lays them out for a view of this size, CSS px. */
+  layout(width: number, height: number): void;
+}
+
+function span(className: string, text = ''): HTMLSpanElement {
+  const el = document.createElement('span');
+  el.className = className;
+  el.textContent = text;
+  return el;
+}
+
+export function createAxisLabels(): AxisLabels {
+  const x = span('view-axis-label', 'x');
+  const y = span('view-axis-label', 'y');
+  const z = span('view-axis-label', 'z');
+  z.append(span('view-out-of-screen'));
+  for (const label of [x, y, z]) label.setAttribute('aria-hidden', 'true');
+
+  const legend = document.createElement('div');
+  legend.className = 'view-legend';
+  legend.setAttribute('aria-hidden', 'true');
+  const solid = document.createElement('span');
+  const dashed = document.createElement('span');
+  const solidWords = span('view-legend-words');
+  const dashedWords = span('view-legend-words');
+  // The dashes are spans of their own: a dashed border's pattern depends on its length and looks solid when short.
+  const dashes = span('view-legend-dashed');
+  dashes.append(span(''), span(''), span(''));
+  solid.append(span('view-legend-solid'), solidWords);
+  dashed.append(dashes, dashedWords);
+  legend.append(solid, dashed);
+  let small: boolean | undefined;
+
+  return {
+    elements: [x, y, z, legend],
+    layout(width, height) {
+      const radius = Math.min(width, height) / 2;
+      const cx = width / 2;
+      const cy = height / 2;
+      const font = Math.min(MAX_LETTER_PX, Math.max(MIN_LETTER_PX, radius * 0.06));
+      const tip = (radius * WORLD_AXIS_LENGTH) / VIEW_HALF_EXTENT;
+      // Letter boxes, roughly: a letter is about 0.6 em wide and 1.2 em tall (line box).
+      const letterW = 0.6 * font;
+      const letterH = 1.2 * font;
+      for (const label of [x, y, z]) label.style.fontSize = `${font}px`;
+      // x: past the axis' end if it fits, else just above its end.
+      if (cx + tip + GAP_PX + letterW <= width - GAP_PX) place(x, cx + tip + GAP_PX, cy - letterH / 2);
+      else place(x, cx + tip - letterW, cy - GAP_PX - letterH);
+      // y: above the axis' end if it fits, else just right of its end.
+      if (cy - tip - GAP_PX - letterH >= GAP_PX) place(y, cx - letterW / 2, cy - tip - GAP_PX - letterH);
+      else place(y, cx + GAP_PX, cy - tip);
+      // z: centred on the diagonal down-left, at the x and y letters' distance.
+      const d = (0.85 * radius) / Math.SQRT2;
+      const zW = 1.6 * font;
+      place(z, cx - d - zW / 2, cy + d - letterH / 2);
+
+      const isSmall = Math.min(width, height) < SMALL_VIEW_PX;
+      if (isSmall !== small) {
+        small = isSmall;
+        solidWords.textContent = small ? 'cube' : 'the cube’s axes';
+        dashedWords.textContent = small ? 'world' : 'world axes';
+        legend.classList.toggle('view-legend-small', small);
+      }
+    },
+  };
+}
+
+function place(el: HTMLElement, left: number, top: number): void {
+  el.style.transform = `translate(${Math.round(left)}px, ${Math.round(top)}px)`;
+}
