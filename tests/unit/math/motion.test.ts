@@ -107,7 +107,7 @@ describe('eulerStages', () => {
     ['ZYZ', hamilton(quatAbout(Z, 70), quatAbout(Y, 40))],
     ['zxz', hamilton(quatAbout(X, 40), quatAbout(Z, 70))],
   ])("proper '%s' [70°, 40°, 0]: stage 2 turns about the second letter's axis in its frame", (sequence, expected) => {
-    const { stages } = eulerStages([70 * DEG, 40 * DEG, 0], sequence);
+    const stages = eulerStages([70 * DEG, 40 * DEG, 0], sequence);
     expect(rotationDistance(stages.stages[2], expected)).toBeLessThanOrEqual(4e-16);
     expect(rotationDistance(stages.stages[3], expected)).toBeLessThanOrEqual(4e-16);
   });
