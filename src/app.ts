@@ -32,7 +32,8 @@ export interface MountOptions {
 export function mountArcball(store: RotationStore, conventions: ConventionsStore, options: MountOptions): () => void {
   const readonly = options.readonly ?? false;
   const disposers: (() => void)[] = [];
-  const announcer = connectAnnouncer(options.panelRoot ?? options.viewRoot);
+  // In the view's container: the panel (and anything else mounted in its root) replaces its root's children.
+  const announcer = connectAnnouncer(options.viewRoot);
   disposers.push(announcer.dispose);
   const announcements = connectRotationAnnouncements(store, announcer, rotationInWords);
   disposers.push(announcements.dispose);
