@@ -56,14 +56,13 @@ export function mountArcball(store: RotationStore, conventions: ConventionsStore
   const view = connectView(options.viewRoot, store, { readonly });
   disposers.push(view.dispose);
   if (!readonly) {
-    disposers.push(
-      connectArcballControls(view.canvas, store, {
-        onDragChange: (dragging) => {
-          view.setDragOverlay(dragging);
-          announcements.setBusy(dragging);
-        },
-      }),
-    );
+    const controls = connectArcballControls(view.canvas, store, {
+      onDragChange: (dragging) => {
+        view.setDragOverlay(dragging);
+        announcements.setBusy(dragging);
+      },
+    });
+    disposers.push(controls.dispose);
   }
   // Last in, first out; a copy, so disposing twice is harmless and in the same order.
   return () => [...disposers].reverse().forEach((dispose) => dispose());

@@ -10,6 +10,20 @@ import type { RotationStore } from '../store';
 export interface ArcballOptions {
   /** Called with true when a drag starts and false when it ends (the view draws the arcball circles). */
   onDragChange?: (dragging: boolean) => void;
+  /**
+   * Called with true at the first arrow key of a burst and false once no key has come for KEY_BURST_MS (undo takes a
+   * burst as one step).
+   */
+  onKeyBurstChange?: (active: boolean) => void;
+}
+
+/** Arrow keys less than this apart are one burst. */
+export const KEY_BURST_MS = 500;
+
+export interface ArcballControls {
+  /** Ends a drag under way where it is (as if released) and a burst of keys. */
+  cancel(): void;
+  dispose(): void;
 }
 
 export const KEY_STEP_DEG = 5;
@@ -39,10 +53,17 @@ export function connectArcballControls(
   canvas: HTMLElement,
   store: RotationStore,
   options: ArcballOptions = {},
-): () => void {
+): ArcballControls {
   const controller = new AbortController();
   const { signal } = controller;
   let drag: { pointerId: number; start: Vec3; startRotation: Quat } | undefined;
+  let burst: ReturnType<typeof setTimeout> | undefined;
+  const endBurst = () => {
+    if (burst === undefined) return;
+    clearTimeout(burst);
+    burst = undefined;
+    options.onKeyBurstChange?.(false);
+  };
 
   const endDrag = (event: PointerEvent) => {
     if (drag?.pointerId !== event.pointerId) return;
@@ -85,17 +106,28 @@ export function connectArcballControls(
       const axis = KEY_AXES[event.key];
       if (!axis || event.altKey || event.ctrlKey || event.metaKey) return;
       event.preventDefault();
+      if (burst === undefined) options.onKeyBurstChange?.(true);
+      else clearTimeout(burst);
+      burst = setTimeout(endBurst, KEY_BURST_MS);
       const stepRad = ((event.shiftKey ? KEY_FINE_STEP_DEG : KEY_STEP_DEG) * Math.PI) / 180;
       store.set(quatMultiply(axisAngleToQuat(axis, stepRad), store.get()));
     },
     { signal },
   );
 
-  return () => {
-    controller.abort();
+  const cancel = () => {
     if (drag) {
+      if (canvas.hasPointerCapture(drag.pointerId)) canvas.releasePointerCapture(drag.pointerId);
       drag = undefined;
       options.onDragChange?.(false);
     }
+    endBurst();
+  };
+  return {
+    cancel,
+    dispose() {
+      controller.abort();
+      cancel();
+    },
   };
 }
