@@ -20,7 +20,7 @@
  *   the same tasks, and the difference is time the thread was blocked or descheduled. Script, layout and style are
  *   ScriptDuration, LayoutDuration and RecalcStyleDuration of the timeTicks session. The harness's own share (its
  *   Runtime.evaluate per move and the frames it waits for) is measured the same way with the button held and no
- *   move ("floor"), and shown; the ratio is of the raw figures. One more round per page runs under a Chromium trace
+ *   move ("floor", in every fourth round), and shown; the ratio is of the raw figures. One more round per page runs under a Chromium trace
  *   (./trace.ts): the main thread's time in GLES2::ReadPixels per move, and the part of it in the compositor's Commit.
  * first frame: a new browser context per load (empty HTTP cache; the GPU process and its shader cache are shared,
  *   and one untimed load of each page comes first). ./instrument.ts wraps the WebGL draw calls: the first frame is
@@ -36,7 +36,7 @@
  */
 
 import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { availableParallelism, loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, devices, type Browser, type BrowserContext, type CDPSession, type Page } from '@playwright/test';
@@ -404,7 +404,7 @@ export async function main(argv: readonly string[]): Promise<void> {
         const live = lives[(i + j) % lives.length]!;
         rounds.get(live.kind.name)!.push(await dragRound(live, options.moves));
       }
-      if (i % 2 === 0) {
+      if (i % 4 === 0) {
         for (const live of lives) floors.get(live.kind.name)!.push(await dragRound(live, options.moves, { moving: false }));
       }
     }
@@ -486,7 +486,11 @@ export async function main(argv: readonly string[]): Promise<void> {
     const jsDiffKb = kb(untimed.get(app)!.jsGzipBytes - untimed.get('bare')!.jsGzipBytes);
 
     console.log('');
-    console.log(`bench:ui — ${options.rounds} rounds × ${options.moves} moves, ${options.loads} loads; medians`);
+    const loadAverage = loadavg().map((x) => x.toFixed(1)).join(', ');
+    console.log(
+      `bench:ui — ${options.rounds} rounds × ${options.moves} moves, ${options.loads} loads; medians. ` +
+        `Load average ${loadAverage} on ${availableParallelism()} cores (above that, wall-clock figures swell).`,
+    );
     console.log(lines.join('\n'));
     console.log('');
     console.log(
@@ -518,7 +522,7 @@ export async function main(argv: readonly string[]): Promise<void> {
       const c = loadConsole.get(n)!;
       const d = lives.find((l) => l.kind.name === n)!.counts;
       const loadCount = options.loads + 1;
-      const dragCount = options.rounds + Math.ceil(options.rounds / 2) + (options.profile ? 1 : 0);
+      const dragCount = rounds.get(n)!.length + floors.get(n)!.length + 1 + (options.profile ? 1 : 0); // + the traced one
       console.log(
         `  ${n.padEnd(12)} ${loadCount} loads: ${c.warnings} warnings, ${c.errors} errors, ReadPixels stall in ` +
           `${stalledLoads.get(n)} of ${loadCount}; ${dragCount} drag rounds after them on one page: ` +
