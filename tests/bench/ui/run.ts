@@ -20,8 +20,9 @@
  *   the same tasks, and the difference is time the thread was blocked or descheduled. Script, layout and style are
  *   ScriptDuration, LayoutDuration and RecalcStyleDuration of the timeTicks session. The harness's own share (its
  *   Runtime.evaluate per move and the frames it waits for) is measured the same way with the button held and no
- *   move ("floor", in every fourth round), and shown; the ratio is of the raw figures. One more round per page runs under a Chromium trace
- *   (./trace.ts): the main thread's time in GLES2::ReadPixels per move, and the part of it in the compositor's Commit.
+ *   move ("floor", in every fourth round), and shown; the ratio is of the raw figures. One more round per page runs
+ *   under a Chromium trace (./trace.ts): the main thread's time in GLES2::ReadPixels per move, and the part of it in
+ *   the compositor's Commit.
  * first frame: a new browser context per load (empty HTTP cache; the GPU process and its shader cache are shared,
  *   and one untimed load of each page comes first). ./instrument.ts wraps the WebGL draw calls: the first frame is
  *   performance.now() (ms since navigation start) in the first requestAnimationFrame callback after the first draw
