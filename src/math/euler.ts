@@ -7,7 +7,7 @@
  *   intrinsic 'ABC' [α, β, γ]:  R = R_A(α)·R_B(β)·R_C(γ)   (about the turned axes, A first)
  * This is SciPy's Rotation.from_euler. The seed's R = Rz(ψ)·Ry(θ)·Rx(φ) is 'xyz' [φ, θ, ψ]; 'ZYX' [ψ, θ, φ] is the same.
  *
- * The identities the algorithm rests on. Let i, j be the axes of the first two letters, k the third axis, and
+ * The identities the algorithm rests on. Let i, j be the axes of the first two letters, k the remaining axis, and
  * P = [e_i e_j e_k] (a permutation matrix; det P = +1 for the cyclic orders xyz, yzx, zxy, else −1).
  * 1. Axes and parity: conjugation by P turns R_x(α) into R_i(det P·α), so with ε = det P
  *      Tait–Bryan 'ijk':  R_k(γ)·R_j(β)·R_i(α) = P·Rz(εγ)·Ry(εβ)·Rx(εα)·Pᵀ
@@ -62,14 +62,20 @@ function requireAngles(angles: Vec3, p: EulerParameters): void {
   if (Array.isArray(angles) && angles.length === 3) {
     const a = angles[0], b = angles[1], c = angles[2];
     if (typeof a === 'number' && typeof b === 'number' && typeof c === 'number' && Number.isFinite(a + b + c)) return;
-    // Finite angles whose sum overflows pass here.
-    for (let n = 0; n < 3; n++) {
-      requireFinite(angles[n]!, `The ${ORDINALS[n]} angle of '${p.sequence}' (about ${p.sequence[n]!.toLowerCase()})`);
-    }
-    return;
   }
-  const it = Array.isArray(angles) ? `${angles.length} numbers` : ArrayBuffer.isView(angles) ? 'a typed array' : typeof angles;
-  throw new RangeError(`The angles of '${p.sequence}' must be an array of 3 numbers, one per letter, but they are ${it}.`);
+  checkAnglesSlowly(angles, p);
+}
+
+/** requireAngles' slow path, out of line so the fast path stays small enough to inline: throws saying what is wrong,
+ * or returns for finite angles whose sum overflowed. */
+function checkAnglesSlowly(angles: Vec3, p: EulerParameters): void {
+  if (!Array.isArray(angles) || angles.length !== 3) {
+    const it = Array.isArray(angles) ? `${angles.length} numbers` : ArrayBuffer.isView(angles) ? 'a typed array' : typeof angles;
+    throw new RangeError(`The angles of '${p.sequence}' must be an array of 3 numbers, one per letter, but they are ${it}.`);
+  }
+  for (let n = 0; n < 3; n++) {
+    requireFinite(angles[n]!, `The ${ORDINALS[n]} angle of '${p.sequence}' (about ${p.sequence[n]!.toLowerCase()})`);
+  }
 }
 
 /** Wraps an angle in (−3π, 3π) into (−π, π]. */
@@ -80,97 +86,57 @@ function wrapAngle(a: number): number {
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
-// The algorithm: angles → matrix, angles → quaternion, matrix → angles, for the parameters of any sequence.
+// The two base sequences, 'xyz' (Tait–Bryan) and 'xyx' (proper), for angles α' = εα, β' = εβ, γ' = εγ. They take
+// cosines and sines (sin α' = ε·sin α) or matrix entries, and return in the base frame. Each is small enough for the
+// JIT to inline; the seed's functions call the 'xyz' base directly (its permutation is the identity and ε = 1).
 
-// Each base sequence has its own function, small enough for the JIT to inline (V8 inlines up to 460 bytes of bytecode).
-
-/** R of the angles [a, b, c] (letter order): the base matrix M with sines times ε, placed at M_rs = R[at[3r + s]]. */
-function anglesToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
-  return p.proper ? properToMatrix(a, b, c, p) : taitBryanToMatrix(a, b, c, p);
+/** M = Rz(γ')·Ry(β')·Rx(α'): the seed's eAngles2rotM, term for term. */
+function taitBryanMatrix(ca: number, sa: number, cb: number, sb: number, cc: number, sc: number): Mat3 {
+  return [
+    cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa,
+    sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa,
+    -sb, cb * sa, cb * ca,
+  ];
 }
 
-/** M = Rz(εc)·Ry(εb)·Rx(εa): the seed's eAngles2rotM, term for term. */
-function taitBryanToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
-  const e = p.sign, at = p.at;
-  const ca = Math.cos(a), sa = e * Math.sin(a);
-  const cb = Math.cos(b), sb = e * Math.sin(b);
-  const cc = Math.cos(c), sc = e * Math.sin(c);
-  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-  r[at[0]!] = cc * cb;
-  r[at[1]!] = cc * sb * sa - sc * ca;
-  r[at[2]!] = cc * sb * ca + sc * sa;
-  r[at[3]!] = sc * cb;
-  r[at[4]!] = sc * sb * sa + cc * ca;
-  r[at[5]!] = sc * sb * ca - cc * sa;
-  r[at[6]!] = -sb;
-  r[at[7]!] = cb * sa;
-  r[at[8]!] = cb * ca;
-  return r as unknown as Mat3;
+/** M = Rx(γ')·Ry(β')·Rx(α'). */
+function properMatrix(ca: number, sa: number, cb: number, sb: number, cc: number, sc: number): Mat3 {
+  return [
+    cb, sb * sa, sb * ca,
+    sc * sb, cc * ca - sc * cb * sa, -cc * sa - sc * cb * ca,
+    -cc * sb, sc * ca + cc * cb * sa, cc * cb * ca - sc * sa,
+  ];
 }
 
-/** M = Rx(εc)·Ry(εb)·Rx(εa). */
-function properToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
-  const e = p.sign, at = p.at;
-  const ca = Math.cos(a), sa = e * Math.sin(a);
-  const cb = Math.cos(b), sb = e * Math.sin(b);
-  const cc = Math.cos(c), sc = e * Math.sin(c);
-  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-  r[at[0]!] = cb;
-  r[at[1]!] = sb * sa;
-  r[at[2]!] = sb * ca;
-  r[at[3]!] = sc * sb;
-  r[at[4]!] = cc * ca - sc * cb * sa;
-  r[at[5]!] = -cc * sa - sc * cb * ca;
-  r[at[6]!] = -cc * sb;
-  r[at[7]!] = sc * ca + cc * cb * sa;
-  r[at[8]!] = cc * cb * ca - sc * sa;
-  return r as unknown as Mat3;
+/** qz(γ') ⊗ qy(β') ⊗ qx(α') from the half angles' cosines and sines (the seed's eulerToQuat). */
+function taitBryanQuat(ca: number, sa: number, cb: number, sb: number, cc: number, sc: number): Quat {
+  return [
+    cc * cb * ca + sc * sb * sa,
+    cc * cb * sa - sc * sb * ca,
+    cc * sb * ca + sc * cb * sa,
+    sc * cb * ca - cc * sb * sa,
+  ];
 }
 
-/** q of the angles [a, b, c] from half angles: the base quaternion, its vector part times ε at (i, j, k). */
-function anglesToQuat(a: number, b: number, c: number, p: EulerParameters): Quat {
-  const e = p.sign;
-  const ca = Math.cos(a / 2), sa = e * Math.sin(a / 2);
-  const cb = Math.cos(b / 2), sb = e * Math.sin(b / 2);
-  const cc = Math.cos(c / 2), sc = e * Math.sin(c / 2);
-  let w: number, x: number, y: number, z: number;
-  if (!p.proper) {
-    // qz(c) ⊗ qy(b) ⊗ qx(a).
-    w = cc * cb * ca + sc * sb * sa;
-    x = cc * cb * sa - sc * sb * ca;
-    y = cc * sb * ca + sc * cb * sa;
-    z = sc * cb * ca - cc * sb * sa;
-  } else {
-    // qx(c) ⊗ qy(b) ⊗ qx(a).
-    w = cc * cb * ca - sc * cb * sa;
-    x = cc * cb * sa + sc * cb * ca;
-    y = cc * sb * ca + sc * sb * sa;
-    z = sc * sb * ca - cc * sb * sa;
-  }
-  const q = [w, 0, 0, 0];
-  q[1 + p.i] = e * x;
-  q[1 + p.j] = e * y;
-  q[1 + p.k] = e * z;
-  return q as unknown as Quat;
+/** qx(γ') ⊗ qy(β') ⊗ qx(α'). */
+function properQuat(ca: number, sa: number, cb: number, sb: number, cc: number, sc: number): Quat {
+  return [
+    cc * cb * ca - sc * cb * sa,
+    cc * cb * sa + sc * cb * ca,
+    cc * sb * ca + sc * sb * sa,
+    sc * sb * ca - cc * sb * sa,
+  ];
 }
 
 /**
- * Both solutions for a rotation m (not checked). In the base matrix M (entries m_rs below):
- * - Tait–Bryan: cos β = ‖(m32, m33)‖ ≥ 0, β = atan2(−ε·m31, cos β), α = atan2(ε·m32, m33);
- * - proper:     sin β = ‖(m12, m13)‖ ≥ 0, β = atan2(sin β, m11),     α = atan2(m12, ε·m13);
- * never asin or acos, which lose half the digits near the ends of their range. Then γ comes from M·Rx(εα)ᵀ, which is
- * Rz(εγ)·Ry(εβ) with middle column (−sin εγ, cos εγ, 0), or Rx(εγ)·Ry(εβ) with middle column (0, cos εγ, sin εγ):
- * entries of size 1, so even near gimbal lock, where α is poorly determined, γ is chosen to match it and the angles
- * reproduce m to rounding. Where cos β (sin β) is rounding noise, α = 0 and γ carries the combination.
+ * [α, β, γ] of M = Rz(εγ)·Ry(εβ)·Rx(εα), both solutions, from its entries m_rs: cos β = ‖(m32, m33)‖ ≥ 0,
+ * β = atan2(−ε·m31, cos β), α = atan2(ε·m32, m33); never asin(−m31), which loses half the digits near ±90°.
+ * Then γ from M·Rx(εα)ᵀ = Rz(εγ)·Ry(εβ), whose middle column is (−sin εγ, cos εγ, 0): entries of size 1, so even near
+ * gimbal lock, where α is poorly determined, γ is chosen to match it and the angles reproduce M to rounding.
  */
-function matrixToAngles(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
-  return p.proper ? matrixToProper(m, p) : matrixToTaitBryan(m, p);
-}
-
-function matrixToTaitBryan(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
-  const e = p.sign, at = p.at;
-  const m12 = m[at[1]!]!, m13 = m[at[2]!]!, m22 = m[at[4]!]!, m23 = m[at[5]!]!;
-  const m31 = m[at[6]!]!, m32 = m[at[7]!]!, m33 = m[at[8]!]!;
+function taitBryanAngles(
+  m12: number, m13: number, m22: number, m23: number, m31: number, m32: number, m33: number, e: 1 | -1,
+): EulerSequenceSolutions {
   const cosB = Math.sqrt(m32 * m32 + m33 * m33);
   let a = 0, sinA = 0, cosA = 1;
   if (cosB > LOCK_NOISE) {
@@ -181,7 +147,7 @@ function matrixToTaitBryan(m: Mat3, p: EulerParameters): EulerSequenceSolutions 
   const b = Math.atan2(-e * m31, cosB);
   const c = wrapAngle(Math.atan2(sinA * m13 - e * cosA * m12, cosA * m22 - e * sinA * m23));
   return {
-    // Rk(γ + π)·Rj(π − β)·Ri(α + π) is the same rotation.
+    // Rz(γ + π)·Ry(π − β)·Rx(α + π) is the same rotation.
     solutions: [
       [a, b, c],
       [wrapAngle(a + PI), wrapAngle(PI - b), wrapAngle(c + PI)],
@@ -190,10 +156,13 @@ function matrixToTaitBryan(m: Mat3, p: EulerParameters): EulerSequenceSolutions 
   };
 }
 
-function matrixToProper(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
-  const e = p.sign, at = p.at;
-  const m11 = m[at[0]!]!, m12 = m[at[1]!]!, m13 = m[at[2]!]!, m22 = m[at[4]!]!, m23 = m[at[5]!]!;
-  const m32 = m[at[7]!]!, m33 = m[at[8]!]!;
+/**
+ * [α, β, γ] of M = Rx(εγ)·Ry(εβ)·Rx(εα), both solutions: sin β = ‖(m12, m13)‖ ≥ 0, β = atan2(sin β, m11),
+ * α = atan2(m12, ε·m13), never acos(m11); then γ from M·Rx(εα)ᵀ = Rx(εγ)·Ry(εβ), middle column (0, cos εγ, sin εγ).
+ */
+function properAngles(
+  m11: number, m12: number, m13: number, m22: number, m23: number, m32: number, m33: number, e: 1 | -1,
+): EulerSequenceSolutions {
   const sinB = Math.sqrt(m12 * m12 + m13 * m13);
   let a = 0, sinA = 0, cosA = 1;
   if (sinB > LOCK_NOISE) {
@@ -204,13 +173,67 @@ function matrixToProper(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
   const b = Math.atan2(sinB, m11);
   const c = wrapAngle(Math.atan2(e * cosA * m32 - sinA * m33, cosA * m22 - e * sinA * m23));
   return {
-    // Ri(γ + π)·Rj(−β)·Ri(α + π) is the same rotation; 0 − β keeps +0 for β = 0 (and −π wraps to π).
+    // Rx(γ + π)·Ry(−β)·Rx(α + π) is the same rotation; 0 − β keeps +0 for β = 0 (and −π wraps to π).
     solutions: [
       [a, b, c],
       [wrapAngle(a + PI), wrapAngle(0 - b), wrapAngle(c + PI)],
     ],
     gimbalLock: sinB <= GIMBAL_LOCK_COS,
   };
+}
+
+// ---------------------------------------------------------------------------------------------------------------------
+// Axes, parity and frame: any sequence as a base sequence, through its EulerParameters (M_rs = R[at[3r + s]]).
+
+/** R from the base matrix M: R[at[n]] = M[n]. */
+function placeMatrix(m: Mat3, at: readonly number[]): Mat3 {
+  // Written out (not a loop), so that m is read at constant indices and the JIT need not allocate it.
+  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+  r[at[0]!] = m[0];
+  r[at[1]!] = m[1];
+  r[at[2]!] = m[2];
+  r[at[3]!] = m[3];
+  r[at[4]!] = m[4];
+  r[at[5]!] = m[5];
+  r[at[6]!] = m[6];
+  r[at[7]!] = m[7];
+  r[at[8]!] = m[8];
+  return r as unknown as Mat3;
+}
+
+/** q from the base quaternion: the vector part times ε, at the axes i, j, k. */
+function placeQuat(q: Quat, p: EulerParameters): Quat {
+  const out = [q[0], 0, 0, 0];
+  out[1 + p.i] = p.sign * q[1];
+  out[1 + p.j] = p.sign * q[2];
+  out[1 + p.k] = p.sign * q[3];
+  return out as unknown as Quat;
+}
+
+function anglesToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
+  const e = p.sign;
+  const ca = Math.cos(a), sa = e * Math.sin(a);
+  const cb = Math.cos(b), sb = e * Math.sin(b);
+  const cc = Math.cos(c), sc = e * Math.sin(c);
+  return p.proper
+    ? placeMatrix(properMatrix(ca, sa, cb, sb, cc, sc), p.at)
+    : placeMatrix(taitBryanMatrix(ca, sa, cb, sb, cc, sc), p.at);
+}
+
+function anglesToQuat(a: number, b: number, c: number, p: EulerParameters): Quat {
+  const e = p.sign;
+  const ca = Math.cos(a / 2), sa = e * Math.sin(a / 2);
+  const cb = Math.cos(b / 2), sb = e * Math.sin(b / 2);
+  const cc = Math.cos(c / 2), sc = e * Math.sin(c / 2);
+  return p.proper ? placeQuat(properQuat(ca, sa, cb, sb, cc, sc), p) : placeQuat(taitBryanQuat(ca, sa, cb, sb, cc, sc), p);
+}
+
+/** Both solutions for a rotation m (not checked). Where cos β (sin β) is rounding noise, α = 0. */
+function matrixToAngles(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
+  const at = p.at, e = p.sign;
+  return p.proper
+    ? properAngles(m[at[0]!]!, m[at[1]!]!, m[at[2]!]!, m[at[4]!]!, m[at[5]!]!, m[at[7]!]!, m[at[8]!]!, e)
+    : taitBryanAngles(m[at[1]!]!, m[at[2]!]!, m[at[4]!]!, m[at[5]!]!, m[at[6]!]!, m[at[7]!]!, m[at[8]!]!, e);
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
@@ -233,9 +256,10 @@ export function eulerSequenceToQuat(angles: Vec3, sequence: EulerSequence): Quat
 /**
  * Euler angles of a rotation matrix in a sequence, both solutions, and whether it is at gimbal lock.
  * Throws RangeError unless m is a rotation (requireRotation) and the sequence one of the 24.
- * At gimbal lock (|cos β| or |sin β| ≤ 1e-9) the first angle of solutions[0] is 0 where cos β (sin β) is at rounding
- * level (≤ 4ε), as it is for every matrix built with β exactly at lock; above that the first angle is still carried
- * by m and kept, so that both solutions reproduce m to rounding.
+ * At gimbal lock (|cos β| or |sin β| ≤ 1e-9) only α ± γ is determined (see gimbalLockCombination). Where cos β
+ * (sin β) is at rounding level, ≤ 4·Number.EPSILON, as for every matrix built with β exactly at lock, the entries that
+ * carry α are rounding noise too and solutions[0] has α = 0. Above that level m still carries α, in entries such as
+ * cos β·sin α of up to 1e-9 that α = 0 would miss by as much, so α is kept: both solutions always reproduce m.
  */
 export function matrixToEulerSequence(m: Mat3, sequence: EulerSequence): EulerSequenceSolutions {
   const p = eulerParameters(sequence);
@@ -267,9 +291,8 @@ export function gimbalLockCombination(sequence: EulerSequence, solution: Vec3): 
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
-// The seed's functions: the 'xyz' case, R = Rz(ψ)·Ry(θ)·Rx(φ), with the angles as an object.
-
-const XYZ = eulerParameters('xyz');
+// The seed's functions: the 'xyz' case, R = Rz(ψ)·Ry(θ)·Rx(φ), with the angles as an object. For 'xyz' the
+// permutation is the identity and ε = 1, so they call the base directly.
 
 function requireEuler(e: Euler): void {
   requireFinite(e.phi, 'The angle φ (phi, about x)');
@@ -280,17 +303,20 @@ function requireEuler(e: Euler): void {
 /** The seed's eAngles2rotM: R = Rz(psi)·Ry(theta)·Rx(phi), radians, any finite angles ('xyz' [phi, theta, psi]). */
 export function eulerToMatrix(e: Euler): Mat3 {
   requireEuler(e);
-  return anglesToMatrix(e.phi, e.theta, e.psi, XYZ);
+  return taitBryanMatrix(Math.cos(e.phi), Math.sin(e.phi), Math.cos(e.theta), Math.sin(e.theta), Math.cos(e.psi), Math.sin(e.psi));
 }
 
 /** qz(psi) ⊗ qy(theta) ⊗ qx(phi), from half angles: the same rotation as eulerToMatrix, not canonicalised. */
 export function eulerToQuat(e: Euler): Quat {
   requireEuler(e);
-  return anglesToQuat(e.phi, e.theta, e.psi, XYZ);
+  const a = e.phi / 2, b = e.theta / 2, c = e.psi / 2;
+  return taitBryanQuat(Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(c), Math.sin(c));
 }
 
-function toEulerSolutions(r: EulerSequenceSolutions): EulerSolutions {
-  const [s0, s1] = r.solutions;
+/** The 'xyz' base on m itself, as objects. */
+function seedAngles(m: Mat3): EulerSolutions {
+  const r = taitBryanAngles(m[1], m[2], m[4], m[5], m[6], m[7], m[8], 1);
+  const s0 = r.solutions[0], s1 = r.solutions[1];
   return {
     solutions: [
       { phi: s0[0], theta: s0[1], psi: s0[2] },
@@ -306,10 +332,10 @@ function toEulerSolutions(r: EulerSequenceSolutions): EulerSolutions {
  */
 export function matrixToEuler(m: Mat3): EulerSolutions {
   requireRotation(m);
-  return toEulerSolutions(matrixToAngles(m, XYZ));
+  return seedAngles(m);
 }
 
 /** Euler angles of a non-zero quaternion (see matrixToEuler). Throws RangeError on a zero or non-finite q. */
 export function quatToEuler(q: Quat): EulerSolutions {
-  return toEulerSolutions(matrixToAngles(quatToMatrix(q), XYZ));
+  return seedAngles(quatToMatrix(q));
 }
