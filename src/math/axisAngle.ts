@@ -1,5 +1,5 @@
 import { matrixToQuat } from './matrix';
-import { quatCanonical, quatComponentsToMatrix, zeroQuatError } from './quaternion';
+import { canonicalQuat, quatComponentsToMatrix, zeroQuatError } from './quaternion';
 import { norm4, unit4 } from './vector';
 import { IDENTITY_MAT3, IDENTITY_QUAT, type AxisAngle, type Mat3, type Quat, type Vec3 } from './types';
 import { requireFinite, requireQuat, requireVec3 } from './validate';
@@ -40,6 +40,20 @@ export function axisAngleToQuat(axis: Vec3, angle: number): Quat {
  * 1 − cos(angle) losing digits at small angles. The axis is normalized; see axisAngleToQuat for the zero axis.
  */
 export function axisAngleToMatrix(axis: Vec3, angle: number): Mat3 {
+  if (Array.isArray(axis) && axis.length === 3 && typeof angle === 'number') {
+    const x = axis[0], y = axis[1], z = axis[2];
+    if (typeof x === 'number' && typeof y === 'number' && typeof z === 'number') {
+      const n2 = x * x + y * y + z * z;
+      // In this range the axis is finite, not zero, and its squares neither over- nor underflowed.
+      if (n2 > 1e-290 && n2 < 1e290 && Number.isFinite(angle)) {
+        // (‖axis‖·cos(angle/2), sin(angle/2)·axis) is ‖axis‖ times the unit quaternion, and quatComponentsToMatrix
+        // divides by its squared norm: the axis needs no division of its own.
+        const s = Math.sin(angle / 2);
+        return quatComponentsToMatrix(Math.sqrt(n2) * Math.cos(angle / 2), s * x, s * y, s * z);
+      }
+    }
+  }
+  // What is wrong (a non-number, a zero axis with an angle), or an axis too long or short to square.
   const u = unitAxis(axis, angle);
   if (!u) return IDENTITY_MAT3;
   const s = Math.sin(angle / 2);
@@ -53,7 +67,7 @@ export function axisAngleToMatrix(axis: Vec3, angle: number): Mat3 {
  */
 export function quatToAxisAngle(q: Quat): AxisAngle {
   requireQuat(q);
-  const [w, x, y, z] = quatCanonical(q);
+  const [w, x, y, z] = canonicalQuat(q);
   if (w === 0 && x === 0 && y === 0 && z === 0) throw zeroQuatError();
   return canonicalQuatToAxisAngle(w, x, y, z);
 }

@@ -1,9 +1,11 @@
 import { canonicalUnitQuat, quatToMatrix } from './quaternion';
 import type { Mat3, Quat, Vec3 } from './types';
-import { requireMat3, requireRotation } from './validate';
+import { isRotation, requireMat3, requireVec3, rotationError } from './validate';
 
-/** a · b for row-major 3×3 matrices. Preconditions: finite entries (not checked). */
+/** a · b for row-major 3×3 matrices. Throws RangeError unless both are 9 finite numbers. */
 export function matMultiply(a: Mat3, b: Mat3): Mat3 {
+  requireMat3(a, 'The first matrix');
+  requireMat3(b, 'The second matrix');
   const [a11, a12, a13, a21, a22, a23, a31, a32, a33] = a;
   const [b11, b12, b13, b21, b22, b23, b31, b32, b33] = b;
   return [
@@ -13,53 +15,18 @@ export function matMultiply(a: Mat3, b: Mat3): Mat3 {
   ];
 }
 
-/** mᵀ (also the inverse of a rotation). */
+/** mᵀ (also the inverse of a rotation). Throws RangeError unless m is 9 finite numbers. */
 export function matTranspose(m: Mat3): Mat3 {
+  requireMat3(m);
   return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 }
 
-/** m · v. Preconditions: finite entries (not checked). */
+/** m · v. Throws RangeError unless m is 9 and v 3 finite numbers. */
 export function matVec(m: Mat3, v: Vec3): Vec3 {
+  requireMat3(m);
+  requireVec3(v, 'The vector');
   const [x, y, z] = v;
   return [m[0] * x + m[1] * y + m[2] * z, m[3] * x + m[4] * y + m[5] * z, m[6] * x + m[7] * y + m[8] * z];
-}
-
-/**
- * Shepperd's method (Shepperd 1978; the seed's rotMat2quat, cases 1–4): divide by the largest of 4w², 4x², 4y², 4z²,
- * so the result keeps its digits near 0 and near π. Precondition: m is (near) a rotation (not checked).
- * Returns a unit quaternion in canonical form (w ≥ 0).
- */
-export function matrixToQuatUnchecked(m: Mat3): Quat {
-  const r11 = m[0], r12 = m[1], r13 = m[2], r21 = m[3], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
-  const trace = r11 + r22 + r33;
-  let w: number, x: number, y: number, z: number;
-  if (trace >= r11 && trace >= r22 && trace >= r33) {
-    const s = 2 * Math.sqrt(1 + trace); // 4w
-    w = s / 4;
-    x = (r32 - r23) / s;
-    y = (r13 - r31) / s;
-    z = (r21 - r12) / s;
-  } else if (r11 >= r22 && r11 >= r33) {
-    const s = 2 * Math.sqrt(1 + r11 - r22 - r33); // 4x
-    w = (r32 - r23) / s;
-    x = s / 4;
-    y = (r12 + r21) / s;
-    z = (r13 + r31) / s;
-  } else if (r22 >= r33) {
-    const s = 2 * Math.sqrt(1 - r11 + r22 - r33); // 4y
-    w = (r13 - r31) / s;
-    x = (r12 + r21) / s;
-    y = s / 4;
-    z = (r23 + r32) / s;
-  } else {
-    const s = 2 * Math.sqrt(1 - r11 - r22 + r33); // 4z
-    w = (r21 - r12) / s;
-    x = (r13 + r31) / s;
-    y = (r23 + r32) / s;
-    z = s / 4;
-  }
-  // Exact rotations give ‖q‖ = 1 to within rounding; matrices within the tolerance of one need the division.
-  return canonicalUnitQuat(w, x, y, z);
 }
 
 /**
@@ -67,8 +34,48 @@ export function matrixToQuatUnchecked(m: Mat3): Quat {
  * Throws RangeError unless m is a rotation (see requireRotation).
  */
 export function matrixToQuat(m: Mat3): Quat {
-  requireRotation(m);
-  return matrixToQuatUnchecked(m);
+  if (!isRotation(m)) throw rotationError(m);
+  // Apart from the check, so that V8 inlines it into the caller (both together are more than it inlines).
+  return rotationToQuat(m);
+}
+
+/**
+ * matrixToQuat for an m that isRotation accepted. Shepperd's method (Shepperd 1978; the seed's rotMat2quat, cases
+ * 1–4): the largest of 4w², 4x², 4y², 4z² comes from the diagonal alone, and the other entries give it times each of
+ * the other components, so the result keeps its digits near 0 and near π. Shepperd divides by the largest, 4w say:
+ * p = (4w², 4wx, 4wy, 4wz) = 4w·q; p/‖p‖ is the same direction with one square root fewer, and unit also for an m that
+ * is a rotation only to within the tolerance.
+ */
+function rotationToQuat(m: Mat3): Quat {
+  const r11 = m[0], r12 = m[1], r13 = m[2], r21 = m[3], r22 = m[4], r23 = m[5], r31 = m[6], r32 = m[7], r33 = m[8];
+  const trace = r11 + r22 + r33;
+  let w: number, x: number, y: number, z: number;
+  if (trace >= r11 && trace >= r22 && trace >= r33) {
+    w = 1 + trace; // 4w²
+    x = r32 - r23;
+    y = r13 - r31;
+    z = r21 - r12;
+  } else if (r11 >= r22 && r11 >= r33) {
+    w = r32 - r23;
+    x = 1 + r11 - r22 - r33; // 4x²
+    y = r12 + r21;
+    z = r13 + r31;
+  } else if (r22 >= r33) {
+    w = r13 - r31;
+    x = r12 + r21;
+    y = 1 - r11 + r22 - r33; // 4y²
+    z = r23 + r32;
+  } else {
+    w = r21 - r12;
+    x = r13 + r31;
+    y = r23 + r32;
+    z = 1 - r11 - r22 + r33; // 4z²
+  }
+  if (w === 0) return canonicalUnitQuat(w, x, y, z);
+  // The largest component is at least 1 (the four sum to about 4), so the squares neither over- nor underflow.
+  // The sign makes w > 0; `+ 0` turns −0 into 0.
+  const k = (w < 0 ? -1 : 1) / Math.sqrt(w * w + x * x + y * y + z * z);
+  return [w * k, x * k + 0, y * k + 0, z * k + 0];
 }
 
 /**

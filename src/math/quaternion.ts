@@ -38,9 +38,15 @@ function isFlipped(w: number, x: number, y: number, z: number): boolean {
 
 /**
  * The representative of ±q with w > 0; when w = 0 (a half turn), the first non-zero of x, y, z is made positive.
- * Precondition: finite q (not checked).
+ * Throws RangeError on a non-finite component.
  */
 export function quatCanonical(q: Quat): Quat {
+  requireQuat(q);
+  return canonicalQuat(q);
+}
+
+/** quatCanonical for a q already checked to be 4 finite numbers. */
+export function canonicalQuat(q: Quat): Quat {
   const w = q[0], x = q[1], y = q[2], z = q[3];
   // `+ 0` turns −0 into 0, so equal rotations print the same.
   return isFlipped(w, x, y, z) ? [-w + 0, -x + 0, -y + 0, -z + 0] : [w + 0, x + 0, y + 0, z + 0];
@@ -110,14 +116,19 @@ function scaledQuatToMatrix(w: number, x: number, y: number, z: number): Mat3 {
 /**
  * Angle in [0, π] of the rotation that takes a to b (the geodesic distance), treating q and −q as equal.
  * Uses atan2 of the sine and cosine parts, so tiny and near-π distances keep their digits.
- * Preconditions: non-zero, finite a and b (not checked); they need not be unit.
+ * a and b need not be unit. Throws RangeError on a non-finite component or a zero quaternion.
  */
 export function quatAngleBetween(a: Quat, b: Quat): number {
+  requireQuat(a, 'The first quaternion');
+  requireQuat(b, 'The second quaternion');
   let aw = a[0], ax = a[1], ay = a[2], az = a[3];
   let bw = b[0], bx = b[1], by = b[2], bz = b[3];
   const a2 = aw * aw + ax * ax + ay * ay + az * az;
   const b2 = bw * bw + bx * bx + by * by + bz * bz;
   if (!(a2 > 1e-140 && a2 < 1e140 && b2 > 1e-140 && b2 < 1e140)) {
+    if ((aw === 0 && ax === 0 && ay === 0 && az === 0) || (bw === 0 && bx === 0 && by === 0 && bz === 0)) {
+      throw zeroQuatError();
+    }
     // Far from unit, the products below would over- or underflow (1e-200 gave 0, 1e160 NaN): make both unit first.
     [aw, ax, ay, az] = unit4(aw, ax, ay, az);
     [bw, bx, by, bz] = unit4(bw, bx, by, bz);
