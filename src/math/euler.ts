@@ -185,29 +185,19 @@ function properAngles(
 // ---------------------------------------------------------------------------------------------------------------------
 // Axes, parity and frame: any sequence as a base sequence, through its EulerParameters (M_rs = R[at[3r + s]]).
 
-/** R from the base matrix M: R[at[n]] = M[n]. */
-function placeMatrix(m: Mat3, at: readonly number[]): Mat3 {
-  // Written out (not a loop), so that m is read at constant indices and the JIT need not allocate it.
-  const r = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-  r[at[0]!] = m[0];
-  r[at[1]!] = m[1];
-  r[at[2]!] = m[2];
-  r[at[3]!] = m[3];
-  r[at[4]!] = m[4];
-  r[at[5]!] = m[5];
-  r[at[6]!] = m[6];
-  r[at[7]!] = m[7];
-  r[at[8]!] = m[8];
-  return r as unknown as Mat3;
+/** R from the base matrix M: R[n] = M[from[n]]. (Gathering into a literal is faster than scattering into zeros.) */
+function placeMatrix(m: Mat3, from: readonly number[]): Mat3 {
+  return [
+    m[from[0]!]!, m[from[1]!]!, m[from[2]!]!,
+    m[from[3]!]!, m[from[4]!]!, m[from[5]!]!,
+    m[from[6]!]!, m[from[7]!]!, m[from[8]!]!,
+  ];
 }
 
-/** q from the base quaternion: the vector part times ε, at the axes i, j, k. */
+/** q from the base quaternion: the vector part times ε, axis u carried by base axis vectorFrom[u]. */
 function placeQuat(q: Quat, p: EulerParameters): Quat {
-  const out = [q[0], 0, 0, 0];
-  out[1 + p.i] = p.sign * q[1];
-  out[1 + p.j] = p.sign * q[2];
-  out[1 + p.k] = p.sign * q[3];
-  return out as unknown as Quat;
+  const e = p.sign, v = p.vectorFrom;
+  return [q[0], e * q[1 + v[0]!]!, e * q[1 + v[1]!]!, e * q[1 + v[2]!]!];
 }
 
 function anglesToMatrix(a: number, b: number, c: number, p: EulerParameters): Mat3 {
@@ -216,8 +206,8 @@ function anglesToMatrix(a: number, b: number, c: number, p: EulerParameters): Ma
   const cb = Math.cos(b), sb = e * Math.sin(b);
   const cc = Math.cos(c), sc = e * Math.sin(c);
   return p.proper
-    ? placeMatrix(properMatrix(ca, sa, cb, sb, cc, sc), p.at)
-    : placeMatrix(taitBryanMatrix(ca, sa, cb, sb, cc, sc), p.at);
+    ? placeMatrix(properMatrix(ca, sa, cb, sb, cc, sc), p.from)
+    : placeMatrix(taitBryanMatrix(ca, sa, cb, sb, cc, sc), p.from);
 }
 
 function anglesToQuat(a: number, b: number, c: number, p: EulerParameters): Quat {

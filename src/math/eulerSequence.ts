@@ -29,20 +29,20 @@ export const EULER_SEQUENCES: readonly EulerSequence[] = Object.freeze([
 /**
  * How ./euler.ts computes one sequence: with P = [e_i e_j e_k] the permutation matrix of the first two letters'
  * axes i, j and the remaining axis k, the entries M_rs = R[at[3r + s]] form the base matrix
- * M = Rz(s·γ)·Ry(s·β)·Rx(s·α) (Tait–Bryan) or M = Rx(s·γ)·Ry(s·β)·Rx(s·α) (proper), angles in letter order.
+ * M = Rz(ε·γ)·Ry(ε·β)·Rx(ε·α) (Tait–Bryan) or M = Rx(ε·γ)·Ry(ε·β)·Rx(ε·α) (proper), angles in letter order.
  */
 export interface EulerParameters {
   readonly sequence: EulerSequence;
   readonly description: EulerSequenceDescription;
   readonly proper: boolean;
-  /** i, j, k as above. */
-  readonly i: Axis;
-  readonly j: Axis;
-  readonly k: Axis;
-  /** parity · frame: +1 for (i, j, k) cyclic, −1 anti-cyclic, times −1 for intrinsic. */
+  /** ε = parity · frame: +1 for (i, j, k) cyclic (xyz, yzx, zxy), −1 anti-cyclic, times −1 for intrinsic. */
   readonly sign: 1 | -1;
-  /** Where M_rs is in the row-major Mat3 R: 3·p_r + p_s (extrinsic), 3·p_s + p_r (intrinsic), p = (i, j, k). */
+  /** Where M_rs is in the row-major Mat3 R: 3·p_r + p_s (extrinsic) or 3·p_s + p_r (intrinsic, Rᵀ), p = (i, j, k). */
   readonly at: readonly number[];
+  /** The inverse of `at`: R[n] = M[from[n]], M row-major. */
+  readonly from: readonly number[];
+  /** For each axis x, y, z, which base axis carries it: u = p[vectorFrom[u]]. */
+  readonly vectorFrom: readonly number[];
 }
 
 const LETTERS = 'xyz';
@@ -58,15 +58,16 @@ function parametersOf(sequence: EulerSequence): EulerParameters {
   const p = [i, j, k];
   const at: number[] = [];
   for (let r = 0; r < 3; r++) for (let s = 0; s < 3; s++) at.push(intrinsic ? 3 * p[s]! + p[r]! : 3 * p[r]! + p[s]!);
+  const from = [0, 1, 2, 3, 4, 5, 6, 7, 8].map((n) => at.indexOf(n));
+  const vectorFrom = [0, 1, 2].map((u) => p.indexOf(u as Axis));
   return Object.freeze({
     sequence,
     description: Object.freeze({ axes: Object.freeze(axes), intrinsic, proper }),
     proper,
-    i,
-    j,
-    k,
     sign: ((cyclic ? 1 : -1) * (intrinsic ? -1 : 1)) as 1 | -1,
     at,
+    from,
+    vectorFrom,
   });
 }
 
