@@ -167,6 +167,15 @@ function determinant(m: Mat3): number {
   return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
 }
 
+/**
+ * The sign of det m (−1, 0 or +1), for any finite m: from m divided by its largest |entry|, since det m itself
+ * underflows to 0 below about 1e-103 per entry and overflows (or becomes ∞ − ∞ = NaN) above about 1e102.
+ */
+function determinantSign(m: Mat3): number {
+  const largest = Math.max(...m.map(Math.abs));
+  return largest === 0 ? 0 : Math.sign(determinant(m.map((v) => v / largest) as unknown as Mat3));
+}
+
 /** Largest |a − b| over the entries, and where. */
 function largestChange(a: Mat3, b: Mat3): { index: number; change: number } {
   let index = 0;
@@ -199,11 +208,13 @@ function roundingAllowance(decimals: readonly number[]): number[] {
  * rotation is near a reflection.
  */
 function readMatrix(typed: Mat3, decimals: readonly number[], shownAs: (m: Mat3) => Mat3): ReadResult {
-  const det = determinant(typed);
-  if (!(det > 0)) {
+  const sign = determinantSign(typed);
+  if (sign <= 0) {
+    const det = determinant(typed);
+    const value = Number.isFinite(det) && det !== 0 ? `${det.toPrecision(3)}, negative` : 'negative';
     throw new FormInputError(
-      det < 0
-        ? `This matrix is a reflection (its determinant is ${det.toPrecision(3)}, negative): it mirrors space, like a mirror image, so it is not a rotation, and no rotation is near it. A rotation has determinant +1: check the signs, for example of one row or column.`
+      sign < 0
+        ? `This matrix is a reflection (its determinant is ${value}): it mirrors space, like a mirror image, so it is not a rotation, and no rotation is near it. A rotation has determinant +1: check the signs, for example of one row or column.`
         : 'This matrix flattens space (its determinant is 0), so it is not a rotation. A rotation has perpendicular unit columns and determinant +1.',
       ALL_MATRIX_FIELDS,
     );

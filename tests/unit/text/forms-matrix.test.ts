@@ -311,6 +311,29 @@ describe('a mirror (determinant −1) is refused as a reflection, with no neares
   });
 });
 
+describe('the determinant is judged without overflow or underflow', () => {
+  // det of these is +1e-360 and +1e600 (positive: no mirror, nothing flattened), which float64 cannot hold: computed
+  // directly, the first underflows to 0 and the second becomes ∞ − ∞ = NaN, and both were called "flattens space".
+  it.each<[string, string[], RegExp]>([
+    ['a rotation scaled by 1e-120', ['0', '-1e-120', '0', '1e-120', '0', '0', '0', '0', '1e-120'], /column 1 has length 1\.00000e-120 instead of 1/],
+    ['huge entries with a positive determinant', ['1e200', '0', '0', '0', '1e200', '1e200', '0', '1e200', '2e200'], /^This matrix is not a rotation: its columns must be perpendicular unit vectors/],
+  ])('%s is refused as not a rotation, with the nearest rotation offered', (_, texts, message) => {
+    const error = refusal(texts, ACTIVE);
+    expect(error.message).not.toMatch(/flattens|reflection/);
+    expect(error.message).toMatch(message);
+    expect(error.repair?.label).toBe('Use nearest rotation');
+  });
+
+  it.each<[string, string[]]>([
+    ['a mirror scaled by 1e-120', ['1e-120', '0', '0', '0', '1e-120', '0', '0', '0', '-1e-120']],
+    ['a mirror scaled by 1e200', ['1e200', '0', '0', '0', '1e200', '0', '0', '0', '-1e200']],
+  ])('%s is still a reflection', (_, texts) => {
+    const error = refusal(texts, ACTIVE);
+    expect(error.message).toMatch(/^This matrix is a reflection \(its determinant is negative\)/);
+    expect(error.repair).toBeUndefined();
+  });
+});
+
 describe('passive: the grid shows and reads Rᵀ', () => {
   it('Rz(90°) shows as its transpose [0 1 0; −1 0 0; 0 0 1], and reads back from it', () => {
     const q: Quat = [Math.SQRT1_2, 0, 0, Math.SQRT1_2];
