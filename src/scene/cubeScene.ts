@@ -4,32 +4,31 @@
  * the scene: the view lays them out in HTML, outside the cube (see axisLabels.ts).
  */
 
-import type { Quat } from '../math';
-
 import {
   AmbientLight,
-  ArrowHelper,
   BoxGeometry,
   BufferGeometry,
   CanvasTexture,
   Color,
+  ConeGeometry,
   DirectionalLight,
   EdgesGeometry,
+  Float32BufferAttribute,
   Group,
   LineBasicMaterial,
   LineDashedMaterial,
   LineSegments,
-  Line,
   Mesh,
+  MeshBasicMaterial,
   MeshLambertMaterial,
   PerspectiveCamera,
   Scene,
   SRGBColorSpace,
-  Vector3,
   type Texture,
 } from 'three';
+import type { Quat } from '../math';
 
-/** Face order of BoxGeometry's material groups: +x, −x, +y, −y, +z, −z. */
+/** Face order of BoxGeometry (its groups and its vertices, 4 per face): +x, −x, +y, −y, +z, −z. */
 const FACES = [
   { label: '+X', color: '#e8503a', text: '#ffffff' },
   { label: '−X', color: '#5fd0d8', text: '#10343a' },
@@ -59,24 +58,123 @@ export interface ViewDrawState {
   readonly height: number;
 }
 
-function labelTexture(text: string, background: string, foreground: string, size = 256): Texture {
+/** The six face labels in one texture: 3 columns × 2 rows of CELL px, face i at column i mod 3, row ⌊i/3⌋ from the top. */
+const CELL = 256;
+
+function labelAtlas(): Texture {
   const canvas = document.createElement('canvas');
-  canvas.width = canvas.height = size;
+  canvas.width = 3 * CELL;
+  canvas.height = 2 * CELL;
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('This browser cannot draw text into a canvas (2D context unavailable).');
-  ctx.fillStyle = background;
-  ctx.fillRect(0, 0, size, size);
-  ctx.strokeStyle = 'rgba(0,0,0,0.35)';
-  ctx.lineWidth = size * 0.04;
-  ctx.strokeRect(0, 0, size, size);
-  ctx.fillStyle = foreground;
-  ctx.font = `bold ${Math.round(size * 0.42)}px system-ui, sans-serif`;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-  ctx.fillText(text, size / 2, size / 2);
+  FACES.forEach((face, i) => {
+    const x = (i % 3) * CELL;
+    const y = Math.floor(i / 3) * CELL;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(x, y, CELL, CELL);
+    ctx.clip(); // the border's stroke stays in its own cell
+    ctx.fillStyle = face.color;
+    ctx.fillRect(x, y, CELL, CELL);
+    ctx.strokeStyle = 'rgba(0,0,0,0.35)';
+    ctx.lineWidth = CELL * 0.04;
+    ctx.strokeRect(x, y, CELL, CELL);
+    ctx.fillStyle = face.text;
+    ctx.font = `bold ${Math.round(CELL * 0.42)}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(face.label, x + CELL / 2, y + CELL / 2);
+    ctx.restore();
+  });
   const texture = new CanvasTexture(canvas);
   texture.colorSpace = SRGBColorSpace;
   return texture;
+}
+
+/** A unit cube whose faces map onto their cells of the label atlas, in one group (one draw call). */
+function atlasBox(): BoxGeometry {
+  const box = new BoxGeometry(1, 1, 1);
+  box.clearGroups();
+  const uv = box.getAttribute('uv');
+  for (let i = 0; i < uv.count; i++) {
+    const face = Math.floor(i / 4);
+    const column = face % 3;
+    const row = Math.floor(face / 3);
+    // The texture is flipped (v = 1 at the canvas' top): row 0 is v ∈ [½, 1].
+    uv.setXY(i, (column + uv.getX(i)) / 3, (1 - row + uv.getY(i)) / 2);
+  }
+  return box;
+}
+
+/** Appends `color` (linear, as three.js keeps it) `count` times. */
+function pushColor(out: number[], color: Color, count: number): void {
+  for (let i = 0; i < count; i++) out.push(color.r, color.g, color.b);
+}
+
+const BODY_AXIS_LENGTH = 0.95;
+const ARROW_HEAD_LENGTH = 0.14;
+const ARROW_HEAD_RADIUS = 0.04;
+
+/**
+ * The cube's edges and the shafts of its own axes, as one set of line segments with a colour per vertex (one draw
+ * call): edges dark, each axis in its colour, from the centre to the arrowhead's base.
+ */
+function edgesAndShafts(box: BoxGeometry): BufferGeometry {
+  const edges = new EdgesGeometry(box);
+  const positions = Array.from(edges.getAttribute('position').array as Float32Array);
+  edges.dispose();
+  const colors: number[] = [];
+  pushColor(colors, new Color(0x222222), positions.length / 3);
+  AXIS_COLORS.forEach((hex, axis) => {
+    const end = [0, 0, 0];
+    end[axis] = BODY_AXIS_LENGTH - ARROW_HEAD_LENGTH;
+    positions.push(0, 0, 0, ...end);
+    pushColor(colors, new Color(hex), 2);
+  });
+  return new BufferGeometry()
+    .setAttribute('position', new Float32BufferAttribute(positions, 3))
+    .setAttribute('color', new Float32BufferAttribute(colors, 3));
+}
+
+/** The three arrowheads (cones, as three.js's ArrowHelper makes them), in one geometry with vertex colours. */
+function arrowheads(): BufferGeometry {
+  const positions: number[] = [];
+  const colors: number[] = [];
+  AXIS_COLORS.forEach((hex, axis) => {
+    const cone = new ConeGeometry(ARROW_HEAD_RADIUS, ARROW_HEAD_LENGTH, 5).translate(0, BODY_AXIS_LENGTH - ARROW_HEAD_LENGTH / 2, 0);
+    // Cones point along +y: turn them onto +x and +z.
+    if (axis === 0) cone.rotateZ(-Math.PI / 2);
+    if (axis === 2) cone.rotateX(Math.PI / 2);
+    const flat = cone.toNonIndexed();
+    cone.dispose();
+    positions.push(...(flat.getAttribute('position').array as Float32Array));
+    pushColor(colors, new Color(hex), flat.getAttribute('position').count);
+    flat.dispose();
+  });
+  return new BufferGeometry()
+    .setAttribute('position', new Float32BufferAttribute(positions, 3))
+    .setAttribute('color', new Float32BufferAttribute(colors, 3));
+}
+
+/**
+ * The fixed world axes, dashed, darker than the cube's own: one set of line segments (one draw call). Each axis' dashes
+ * start at the origin (LineSegments.computeLineDistances would carry the distance on from one axis to the next).
+ */
+function worldAxes(): BufferGeometry {
+  const positions: number[] = [];
+  const colors: number[] = [];
+  const distances: number[] = [];
+  AXIS_COLORS.forEach((hex, axis) => {
+    const end = [0, 0, 0];
+    end[axis] = WORLD_AXIS_LENGTH;
+    positions.push(0, 0, 0, ...end);
+    pushColor(colors, new Color(hex).multiplyScalar(0.7), 2);
+    distances.push(0, WORLD_AXIS_LENGTH);
+  });
+  return new BufferGeometry()
+    .setAttribute('position', new Float32BufferAttribute(positions, 3))
+    .setAttribute('color', new Float32BufferAttribute(colors, 3))
+    .setAttribute('lineDistance', new Float32BufferAttribute(distances, 1));
 }
 
 export interface CubeScene {
@@ -99,36 +197,18 @@ export function createCubeScene(): CubeScene {
   sun.position.set(1.5, 2, 3);
   scene.add(sun);
 
+  // Four draw calls in all: the cube's faces, its edges and axis shafts, its arrowheads, the world axes.
   const cube = new Group();
-  const materials = FACES.map(
-    (f) => track(new MeshLambertMaterial({ map: track(labelTexture(f.label, f.color, f.text)) })),
-  );
-  const box = track(new BoxGeometry(1, 1, 1));
-  cube.add(new Mesh(box, materials));
-  cube.add(
-    new LineSegments(track(new EdgesGeometry(box)), track(new LineBasicMaterial({ color: 0x222222 }))),
-  );
-  // The cube's own axes, turning with it.
-  const bodyAxes = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)].map(
-    (dir, i) => new ArrowHelper(dir, new Vector3(0, 0, 0), 0.95, AXIS_COLORS[i], 0.14, 0.08),
-  );
-  for (const arrow of bodyAxes) {
-    cube.add(arrow);
-    track(arrow);
-  }
+  const box = track(atlasBox());
+  cube.add(new Mesh(box, track(new MeshLambertMaterial({ map: track(labelAtlas()) }))));
+  cube.add(new LineSegments(track(edgesAndShafts(box)), track(new LineBasicMaterial({ vertexColors: true }))));
+  cube.add(new Mesh(track(arrowheads()), track(new MeshBasicMaterial({ vertexColors: true }))));
   scene.add(cube);
 
-  // The fixed world axes (dashed).
-  const world = new Group();
-  [0, 1, 2].forEach((i) => {
-    const end = new Vector3().setComponent(i, WORLD_AXIS_LENGTH);
-    const line = new Line(
-      track(new BufferGeometry().setFromPoints([new Vector3(), end])),
-      track(new LineDashedMaterial({ color: new Color(AXIS_COLORS[i]!).multiplyScalar(0.7), dashSize: 0.06, gapSize: 0.04 })),
-    );
-    line.computeLineDistances();
-    world.add(line);
-  });
+  const world = new LineSegments(
+    track(worldAxes()),
+    track(new LineDashedMaterial({ vertexColors: true, dashSize: 0.06, gapSize: 0.04 })),
+  );
   scene.add(world);
 
   const camera = new PerspectiveCamera(30, 1, 0.1, 100);
