@@ -1,7 +1,7 @@
 /**
  * The cube view: in `container`, one interactive element (the surface: focus, pointer and keys go to it) holding the
- * drawing, the world axes' letters and the legend. Draws only when the rotation, the size or the drag overlay
- * changes, at most once per animation frame. The container carries data-quaternion="w,x,y,z" (full precision) for
+ * drawing (a canvas the shared renderer puts there and may swap), the world axes' letters, the legend and the arcball
+ * circles shown while dragging. Draws only when the rotation or the size changes, at most once per animation frame. The container carries data-quaternion="w,x,y,z" (full precision) for
  * tests and course pages; the surface's accessible description says the rotation in words.
  */
 
@@ -43,23 +43,19 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   description.hidden = true;
   surface.setAttribute('aria-describedby', description.id);
 
-  const canvas = document.createElement('canvas');
-  canvas.className = 'view-drawing';
-  const context = canvas.getContext('2d');
-  if (!context) throw new Error('This browser cannot draw into a canvas (2D context unavailable).');
   const labels = createAxisLabels();
+  const circles = createArcballCircles();
   const message = document.createElement('p');
   message.className = 'view-message';
   message.textContent = NO_WEBGL_MESSAGE;
   message.hidden = true;
-  surface.append(canvas, ...labels.elements, message, description);
+  surface.append(...labels.elements, circles.element, message, description);
   container.append(surface);
 
   let cssWidth = 0;
   let cssHeight = 0;
   let laidOut = '';
   let described = '';
-  let overlay = false;
   let frame = 0;
 
   const draw = () => {
@@ -72,26 +68,21 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
     if (size !== laidOut) {
       laidOut = size;
       labels.layout(cssWidth, cssHeight);
+      circles.layout(cssWidth, cssHeight);
     }
     const dpr = window.devicePixelRatio || 1;
     const width = Math.max(1, Math.round(cssWidth * dpr));
     const height = Math.max(1, Math.round(cssHeight * dpr));
-    if (canvas.width !== width || canvas.height !== height) {
-      canvas.width = width;
-      canvas.height = height;
-    }
-    const result = renderer.draw({ context }, { rotation, width, height });
-    const unavailable = result === 'unavailable';
+    const unavailable = renderer.draw({ rotation, width, height }) === 'unavailable';
     if (unavailable !== !message.hidden) {
       message.hidden = !unavailable;
       surface.classList.toggle('view-no-webgl', unavailable);
     }
-    if (result === 'drawn' && overlay) drawArcballCircles(context, width, height);
   };
   const invalidate = () => {
     if (frame === 0) frame = requestAnimationFrame(draw);
   };
-  const renderer = holdSharedRenderer(invalidate);
+  const renderer = holdSharedRenderer(surface, invalidate);
 
   const resizeObserver = new ResizeObserver(([entry]) => {
     if (!entry) return;
@@ -121,9 +112,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   return {
     canvas: surface,
     setDragOverlay(visible) {
-      if (visible === overlay) return;
-      overlay = visible;
-      invalidate();
+      surface.classList.toggle('view-dragging', visible);
     },
     dispose() {
       unsubscribe();
@@ -137,19 +126,35 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   };
 }
 
-/** The arcball (radius R = half the smaller side) and, fainter, the r²/2 boundary where sphere turns into sheet. */
-function drawArcballCircles(context: CanvasRenderingContext2D, width: number, height: number): void {
-  const radius = Math.min(width, height) / 2;
-  context.save();
-  context.lineWidth = Math.max(1, radius / 150);
-  context.strokeStyle = 'rgba(40, 60, 120, 0.55)';
-  context.beginPath();
-  context.arc(width / 2, height / 2, radius - context.lineWidth / 2, 0, 2 * Math.PI);
-  context.stroke();
-  context.setLineDash([radius / 30, radius / 40]);
-  context.strokeStyle = 'rgba(40, 60, 120, 0.3)';
-  context.beginPath();
-  context.arc(width / 2, height / 2, radius / Math.SQRT2, 0, 2 * Math.PI);
-  context.stroke();
-  context.restore();
+const SVG = 'http://www.w3.org/2000/svg';
+
+/**
+ * The arcball (radius R = half the smaller side) and, dashed, the r²/2 boundary where sphere turns into sheet: an
+ * SVG over the drawing, shown while the surface has the class view-dragging. No frame is drawn to show or hide it.
+ */
+function createArcballCircles(): { element: SVGSVGElement; layout(width: number, height: number): void } {
+  const element = document.createElementNS(SVG, 'svg');
+  element.setAttribute('class', 'view-arcball');
+  element.setAttribute('aria-hidden', 'true');
+  const ball = document.createElementNS(SVG, 'circle');
+  ball.setAttribute('class', 'view-arcball-ball');
+  const boundary = document.createElementNS(SVG, 'circle');
+  boundary.setAttribute('class', 'view-arcball-boundary');
+  element.append(ball, boundary);
+  return {
+    element,
+    layout(width, height) {
+      const radius = Math.min(width, height) / 2;
+      const lineWidth = Math.max(1, radius / 150);
+      element.setAttribute('viewBox', `0 0 ${width} ${height}`);
+      for (const circle of [ball, boundary]) {
+        circle.setAttribute('cx', String(width / 2));
+        circle.setAttribute('cy', String(height / 2));
+        circle.setAttribute('stroke-width', String(lineWidth));
+      }
+      ball.setAttribute('r', String(radius - lineWidth / 2));
+      boundary.setAttribute('r', String(radius / Math.SQRT2));
+      boundary.setAttribute('stroke-dasharray', `${radius / 30} ${radius / 40}`);
+    },
+  };
 }

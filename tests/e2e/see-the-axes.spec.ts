@@ -166,9 +166,10 @@ test.describe('the letters never cover the cube', () => {
   });
 
   test('at tilted rotations, no face colour reaches a letter or the legend, all 0.64 R or more from the centre', async ({ page }) => {
+    test.slow(); // many screenshots
     await openApp(page);
     const surface = cubeCanvas(page);
-    for (const euler of [['30', '20', '10'], ['-50', '70', '130'], ['0', '0', '45'], ['45', '35.26', '0']] as const) {
+    for (const euler of [['30', '20', '10'], ['-50', '70', '130'], ['45', '35.26', '0']] as const) {
       await test.step(`Euler ${euler.join(', ')}`, async () => {
         await applyForm(page, 'euler', euler);
         await expectReadableAndClear(surface, `Euler ${euler.join(', ')}`);

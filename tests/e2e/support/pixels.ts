@@ -117,11 +117,32 @@ export function showsCube(p: CanvasPixels): boolean {
   return cubeProblem(p) === '';
 }
 
-/** The pixels of every <arcball-viewer> matched by `selector`, each from a screenshot of its own cube. */
+/**
+ * The pixels of every <arcball-viewer> matched by `selector`, each from its own cube's box in one screenshot of the
+ * whole page (one screenshot, not one per element: thirty of those take longer than a poll may wait).
+ */
 export async function readViewerPixels(page: Page, selector: string): Promise<CanvasPixels[]> {
-  const viewers = page.locator(selector);
-  const count = await viewers.count();
-  const out: CanvasPixels[] = [];
-  for (let i = 0; i < count; i++) out.push(await readCanvasPixels(cubeSurface(viewers.nth(i))));
-  return out;
+  const boxes = await cubeSurface(page.locator(selector)).evaluateAll((surfaces) =>
+    surfaces.map((el) => {
+      const r = el.getBoundingClientRect();
+      return { x: r.left + window.scrollX, y: r.top + window.scrollY, width: r.width, height: r.height };
+    }),
+  );
+  const png = PNG.sync.read(await page.screenshot({ fullPage: true, animations: 'disabled', caret: 'hide' }));
+  const whole: Picture = { width: png.width, height: png.height, data: png.data };
+  return boxes.map((box) => measurePicture(crop(whole, box)));
+}
+
+/** The part of `p` in the box (CSS px, rounded in to whole pixels). */
+export function crop(p: Picture, box: { x: number; y: number; width: number; height: number }): Picture {
+  const x0 = Math.ceil(box.x);
+  const y0 = Math.ceil(box.y);
+  const width = Math.max(0, Math.min(p.width, Math.floor(box.x + box.width)) - x0);
+  const height = Math.max(0, Math.min(p.height, Math.floor(box.y + box.height)) - y0);
+  const data = new Uint8Array(4 * width * height);
+  for (let y = 0; y < height; y++) {
+    const from = 4 * ((y0 + y) * p.width + x0);
+    data.set(p.data.subarray(from, from + 4 * width), 4 * y * width);
+  }
+  return { width, height, data };
 }
