@@ -70,4 +70,23 @@ test.describe('drawing on demand', () => {
     await page.evaluate(() => window.__frames.waitTwoFrames());
     expect(await frames(page)).toEqual({ pending: 0, ran: before.ran + 1 });
   });
+
+  test('a course page of thirty cubes, once drawn, asks for no frames; a change to one draws one frame', async ({ page }) => {
+    test.slow(); // 31 software-rendered views on a 2-core machine
+    await page.goto('./embed-example.html');
+    await page.waitForFunction(() => customElements.get('arcball-viewer') !== undefined);
+    await expect(page.locator('#thirty arcball-viewer')).toHaveCount(30);
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    const before = await frames(page);
+    expect(before.ran).toBeGreaterThan(0);
+    await page.evaluate(() => window.__frames.waitTwoFrames());
+    expect(await frames(page)).toEqual(before);
+
+    await page.evaluate(() => {
+      (document.querySelector('#thirty arcball-viewer') as HTMLElement & { quaternion: number[] }).quaternion = [0, 1, 0, 0];
+    });
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    await page.evaluate(() => window.__frames.waitTwoFrames());
+    expect(await frames(page)).toEqual({ pending: 0, ran: before.ran + 1 });
+  });
 });
