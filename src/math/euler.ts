@@ -129,6 +129,20 @@ function properQuat(ca: number, sa: number, cb: number, sb: number, cc: number, 
 }
 
 /**
+ * Both solutions of a base sequence, [a, b, c] and [a1, b1, c1], and the lock flag. Flat, because the JIT removes an
+ * intermediate flat object when it inlines, but not nested arrays.
+ */
+interface BaseSolutions {
+  readonly a: number;
+  readonly b: number;
+  readonly c: number;
+  readonly a1: number;
+  readonly b1: number;
+  readonly c1: number;
+  readonly lock: boolean;
+}
+
+/**
  * [α, β, γ] of M = Rz(εγ)·Ry(εβ)·Rx(εα), both solutions, from its entries m_rs: cos β = ‖(m32, m33)‖ ≥ 0,
  * β = atan2(−ε·m31, cos β), α = atan2(ε·m32, m33); never asin(−m31), which loses half the digits near ±90°.
  * Then γ from M·Rx(εα)ᵀ = Rz(εγ)·Ry(εβ), whose middle column is (−sin εγ, cos εγ, 0): entries of size 1, so even near
@@ -136,7 +150,7 @@ function properQuat(ca: number, sa: number, cb: number, sb: number, cc: number, 
  */
 function taitBryanAngles(
   m12: number, m13: number, m22: number, m23: number, m31: number, m32: number, m33: number, e: 1 | -1,
-): EulerSequenceSolutions {
+): BaseSolutions {
   const cosB = Math.sqrt(m32 * m32 + m33 * m33);
   let a = 0, sinA = 0, cosA = 1;
   if (cosB > LOCK_NOISE) {
@@ -146,14 +160,8 @@ function taitBryanAngles(
   }
   const b = Math.atan2(-e * m31, cosB);
   const c = wrapAngle(Math.atan2(sinA * m13 - e * cosA * m12, cosA * m22 - e * sinA * m23));
-  return {
-    // Rz(γ + π)·Ry(π − β)·Rx(α + π) is the same rotation.
-    solutions: [
-      [a, b, c],
-      [wrapAngle(a + PI), wrapAngle(PI - b), wrapAngle(c + PI)],
-    ],
-    gimbalLock: cosB <= GIMBAL_LOCK_COS,
-  };
+  // Rz(γ + π)·Ry(π − β)·Rx(α + π) is the same rotation.
+  return { a, b, c, a1: wrapAngle(a + PI), b1: wrapAngle(PI - b), c1: wrapAngle(c + PI), lock: cosB <= GIMBAL_LOCK_COS };
 }
 
 /**
@@ -162,7 +170,7 @@ function taitBryanAngles(
  */
 function properAngles(
   m11: number, m12: number, m13: number, m22: number, m23: number, m32: number, m33: number, e: 1 | -1,
-): EulerSequenceSolutions {
+): BaseSolutions {
   const sinB = Math.sqrt(m12 * m12 + m13 * m13);
   let a = 0, sinA = 0, cosA = 1;
   if (sinB > LOCK_NOISE) {
@@ -172,14 +180,8 @@ function properAngles(
   }
   const b = Math.atan2(sinB, m11);
   const c = wrapAngle(Math.atan2(e * cosA * m32 - sinA * m33, cosA * m22 - e * sinA * m23));
-  return {
-    // Rx(γ + π)·Ry(−β)·Rx(α + π) is the same rotation; 0 − β keeps +0 for β = 0 (and −π wraps to π).
-    solutions: [
-      [a, b, c],
-      [wrapAngle(a + PI), wrapAngle(0 - b), wrapAngle(c + PI)],
-    ],
-    gimbalLock: sinB <= GIMBAL_LOCK_COS,
-  };
+  // Rx(γ + π)·Ry(−β)·Rx(α + π) is the same rotation; 0 − β keeps +0 for β = 0 (and −π wraps to π).
+  return { a, b, c, a1: wrapAngle(a + PI), b1: wrapAngle(0 - b), c1: wrapAngle(c + PI), lock: sinB <= GIMBAL_LOCK_COS };
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
@@ -221,9 +223,10 @@ function anglesToQuat(a: number, b: number, c: number, p: EulerParameters): Quat
 /** Both solutions for a rotation m (not checked). Where cos β (sin β) is rounding noise, α = 0. */
 function matrixToAngles(m: Mat3, p: EulerParameters): EulerSequenceSolutions {
   const at = p.at, e = p.sign;
-  return p.proper
+  const r = p.proper
     ? properAngles(m[at[0]!]!, m[at[1]!]!, m[at[2]!]!, m[at[4]!]!, m[at[5]!]!, m[at[7]!]!, m[at[8]!]!, e)
     : taitBryanAngles(m[at[1]!]!, m[at[2]!]!, m[at[4]!]!, m[at[5]!]!, m[at[6]!]!, m[at[7]!]!, m[at[8]!]!, e);
+  return { solutions: [[r.a, r.b, r.c], [r.a1, r.b1, r.c1]], gimbalLock: r.lock };
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
@@ -306,13 +309,12 @@ export function eulerToQuat(e: Euler): Quat {
 /** The 'xyz' base on m itself, as objects. */
 function seedAngles(m: Mat3): EulerSolutions {
   const r = taitBryanAngles(m[1], m[2], m[4], m[5], m[6], m[7], m[8], 1);
-  const s0 = r.solutions[0], s1 = r.solutions[1];
   return {
     solutions: [
-      { phi: s0[0], theta: s0[1], psi: s0[2] },
-      { phi: s1[0], theta: s1[1], psi: s1[2] },
+      { phi: r.a, theta: r.b, psi: r.c },
+      { phi: r.a1, theta: r.b1, psi: r.c1 },
     ],
-    gimbalLock: r.gimbalLock,
+    gimbalLock: r.lock,
   };
 }
 

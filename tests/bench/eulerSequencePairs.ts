@@ -87,6 +87,11 @@ function toMatrixPair(order: ThreeOrder, ours: () => number, theirs: () => numbe
   const sequence = order as EulerSequence;
   const eulers = threeEulers(order);
   return {
+    ...(order === 'XYZ' && {
+      note:
+        'ours checks its input, looks up the sequence and returns a new array, gathered from the base matrix by the ' +
+        "sequence's permutation (the seed's eulerToMatrix returns the base matrix itself); three.js writes into a Matrix4 it keeps.",
+    }),
     name: `eulerSequenceToMatrix '${order}'`,
     ours: { label: `eulerSequenceToMatrix(a, '${order}')`, run: ours },
     theirs: { label: `three.js m4.makeRotationFromEuler(e '${order}')`, run: theirs },
@@ -115,7 +120,9 @@ function fromMatrixPair(order: ThreeOrder, ours: () => number, theirs: () => num
         expectClose(`matrixToEulerSequence '${order}'`, i, oursByAxis, three, 1e-7);
       }
     },
-    note: 'ours checks that m is a rotation and returns both solutions and a gimbal-lock flag; three.js returns one (asin).',
+    ...(order === 'XYZ' && {
+      note: 'ours checks that m is a rotation and returns both solutions and a gimbal-lock flag; three.js returns one (asin).',
+    }),
   };
 }
 
@@ -137,7 +144,7 @@ function toQuatPair(order: ThreeOrder, ours: () => number, theirs: () => number)
         expectClose(`eulerSequenceToQuat '${order}'`, i, quatToMatrix(eulerSequenceToQuat(ANGLES[i]!, sequence)), theirsRowMajor);
       }
     },
-    note: 'quat.fromEuler takes degrees (the pool holds degrees for it) and does not check its input.',
+    ...(order === 'XYZ' && { note: 'quat.fromEuler takes degrees (the pool holds degrees for it) and does not check its input.' }),
   };
 }
 
