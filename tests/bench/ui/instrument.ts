@@ -10,6 +10,8 @@
  *   - a readback is a copy of WebGL pixels back to the page: readPixels, drawImage or createImageBitmap with a canvas
  *     that has a WebGL context as the source (the browser's own readbacks, e.g. for software compositing, are not
  *     seen: they are not calls of the page);
+ *   - a shader program is a linkProgram call (with software WebGL, each costs the GPU process a compile that the
+ *     first frame waits for);
  *   - the first frame is the first rAF callback after the first draw call: the browser has begun the next frame, so
  *     the frame holding the first drawing has been produced. Times are performance.now(): ms since navigation start.
  * It must stay self-contained: Playwright sends its source text to the page.
@@ -31,6 +33,9 @@ export interface BenchState {
   frames: FrameRecord[];
   /** All draw calls so far. */
   draws: number;
+  /** linkProgram calls so far, and by the first frame (−1 before it): each is a shader program to compile. */
+  programs: number;
+  programsByFirstFrame: number;
   /** Resolves after `count` animation frames (with the page's original requestAnimationFrame). */
   waitFrames(count: number): Promise<void>;
 }
@@ -50,6 +55,8 @@ export function instrumentDrawCalls(): void {
     firstFrameMs: -1,
     frames: [],
     draws: 0,
+    programs: 0,
+    programsByFirstFrame: -1,
     waitFrames: (count) =>
       new Promise<void>((resolve) => {
         const step = (left: number) => (left === 0 ? resolve() : raf(() => step(left - 1)));
@@ -75,6 +82,7 @@ export function instrumentDrawCalls(): void {
       state.firstDrawMs = now();
       raf(() => {
         state.firstFrameMs = now();
+        state.programsByFirstFrame = state.programs;
       });
     }
     current().draws++;
@@ -118,6 +126,7 @@ export function instrumentDrawCalls(): void {
     if (!context) continue;
     wrap(context.prototype, DRAWS, onDraw);
     wrap(context.prototype, ['readPixels'], onReadback);
+    wrap(context.prototype, ['linkProgram'], () => void state.programs++);
     const getExtension = context.prototype.getExtension as Callable;
     (context.prototype as unknown as Record<string, unknown>)['getExtension'] = function (this: unknown, name: string) {
       const extension = getExtension.call(this, name);

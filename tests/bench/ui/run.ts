@@ -26,7 +26,8 @@
  * first frame: a new browser context per load (empty HTTP cache; the GPU process and its shader cache are shared,
  *   and one untimed load of each page comes first). ./instrument.ts wraps the WebGL draw calls: the first frame is
  *   performance.now() (ms since navigation start) in the first requestAnimationFrame callback after the first draw
- *   call. Median of the loads.
+ *   call. Median of the loads. Beside it: the first draw call, and how many shader programs were linked by the first
+ *   frame (with SwiftShader the first frame waits, in the compositor's readback, for each one's compile).
  * draw calls: per rendered frame during the timed drags (instrument.ts), median; and in the first frame.
  * gzip JS: every response of resource type "script" of one load, each body gzipped (zlib level 9), summed; 1 KB =
  *   1024 bytes.
@@ -151,6 +152,7 @@ interface Load {
   firstDrawMs: number;
   firstFrameMs: number;
   firstFrameDraws: number;
+  programsByFirstFrame: number;
   /** Summed over the page's script responses. */
   jsBytes: number;
   jsGzipBytes: number;
@@ -172,6 +174,7 @@ async function loadOnce(browser: Browser, kind: PageKind, counts: ConsoleCounts)
       firstDrawMs: window.__uiBench.firstDrawMs,
       firstFrameMs: window.__uiBench.firstFrameMs,
       firstFrameDraws: window.__uiBench.frames[0]!.draws,
+      programsByFirstFrame: window.__uiBench.programsByFirstFrame,
     }));
     const bodies = await Promise.all(scripts);
     if (bodies.length === 0) throw new Error(`${kind.name}: the page loaded no script.`);
@@ -470,6 +473,8 @@ export async function main(argv: readonly string[]): Promise<void> {
     row('    by the compositor (Commit)', traced((t) => t.inCommitMs), '');
     row('first frame (ms)', Object.fromEntries(names.map((n) => [n, of(loads, n, (l) => l.firstFrameMs)])), '≤ 1.10×');
     row('  first draw call (ms)', Object.fromEntries(names.map((n) => [n, of(loads, n, (l) => l.firstDrawMs)])), '');
+    const programs = Object.fromEntries(names.map((n) => [n, of(loads, n, (l) => l.programsByFirstFrame)]));
+    row('  shader programs linked by then', programs, '', true, 0);
     row('draw calls per frame (drag)', per(frameDraws), 'fewer', false, 0);
     row('  in the first frame', Object.fromEntries(names.map((n) => [n, of(loads, n, (l) => l.firstFrameDraws)])), '', false, 0);
     row('  rendered frames per move', per((r) => r.frames.length / options.moves), '', false, 2);
