@@ -16,7 +16,6 @@ import {
   Float32BufferAttribute,
   Group,
   LineBasicMaterial,
-  LineDashedMaterial,
   LineSegments,
   Mesh,
   MeshBasicMaterial,
@@ -156,25 +155,30 @@ function arrowheads(): BufferGeometry {
     .setAttribute('color', new Float32BufferAttribute(colors, 3));
 }
 
+const DASH = 0.06;
+const GAP = 0.04;
+
 /**
- * The fixed world axes, dashed, darker than the cube's own: one set of line segments (one draw call). Each axis' dashes
- * start at the origin (LineSegments.computeLineDistances would carry the distance on from one axis to the next).
+ * The fixed world axes, dashed (DASH on, GAP off, from the origin), darker than the cube's own: the dashes are
+ * segments of their own, so the world axes share the cube lines' material and shader program (one draw call).
  */
 function worldAxes(): BufferGeometry {
   const positions: number[] = [];
   const colors: number[] = [];
-  const distances: number[] = [];
   AXIS_COLORS.forEach((hex, axis) => {
-    const end = [0, 0, 0];
-    end[axis] = WORLD_AXIS_LENGTH;
-    positions.push(0, 0, 0, ...end);
-    pushColor(colors, new Color(hex).multiplyScalar(0.7), 2);
-    distances.push(0, WORLD_AXIS_LENGTH);
+    const color = new Color(hex).multiplyScalar(0.7);
+    for (let from = 0; from < WORLD_AXIS_LENGTH; from += DASH + GAP) {
+      const start = [0, 0, 0];
+      const end = [0, 0, 0];
+      start[axis] = from;
+      end[axis] = Math.min(from + DASH, WORLD_AXIS_LENGTH);
+      positions.push(...start, ...end);
+      pushColor(colors, color, 2);
+    }
   });
   return new BufferGeometry()
     .setAttribute('position', new Float32BufferAttribute(positions, 3))
-    .setAttribute('color', new Float32BufferAttribute(colors, 3))
-    .setAttribute('lineDistance', new Float32BufferAttribute(distances, 1));
+    .setAttribute('color', new Float32BufferAttribute(colors, 3));
 }
 
 export interface CubeScene {
@@ -201,15 +205,11 @@ export function createCubeScene(): CubeScene {
   const cube = new Group();
   const box = track(atlasBox());
   cube.add(new Mesh(box, track(new MeshLambertMaterial({ map: track(labelAtlas()) }))));
-  cube.add(new LineSegments(track(edgesAndShafts(box)), track(new LineBasicMaterial({ vertexColors: true }))));
+  const lines = track(new LineBasicMaterial({ vertexColors: true }));
+  cube.add(new LineSegments(track(edgesAndShafts(box)), lines));
   cube.add(new Mesh(track(arrowheads()), track(new MeshBasicMaterial({ vertexColors: true }))));
   scene.add(cube);
-
-  const world = new LineSegments(
-    track(worldAxes()),
-    track(new LineDashedMaterial({ vertexColors: true, dashSize: 0.06, gapSize: 0.04 })),
-  );
-  scene.add(world);
+  scene.add(new LineSegments(track(worldAxes()), lines));
 
   const camera = new PerspectiveCamera(30, 1, 0.1, 100);
   camera.position.set(0, 0, CAMERA_DISTANCE); // looking down −z: screen right = +x, up = +y
