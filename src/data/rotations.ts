@@ -1,0 +1,209 @@
+/**
+ * The rotations of a table: each row turned into a unit quaternion by the core (src/math), so every row keeps the
+ * core's accuracy and a row the core refuses (a zero quaternion, a matrix that is not a rotation, …) is a Refusal
+ * with the core's own message.
+ */
+
+import {
+  axisAngleToQuat,
+  eulerSequenceToQuat,
+  matrixToQuat,
+  quatCanonical,
+  quatNorm,
+  quatNormalize,
+  rotationVectorToQuat,
+  type Mat3,
+  type Quat,
+} from '../math';
+import { toRadians } from '../text/conventions';
+import { requireColumnSpec, type ColumnSpec } from './forms';
+import { MAX_LISTED_REFUSALS, type NumberTable, type Refusal, type RefusalMode } from './table';
+
+/** A quaternion read with |‖q‖ − 1| above this counts as not unit (it is normalized all the same). */
+export const UNIT_TOLERANCE = 1e-6;
+
+export interface RotationSeries {
+  readonly rowCount: number;
+  /** The time column (in the file's own unit), or null. */
+  readonly time: Float64Array | null;
+  /**
+   * Unit quaternions, scalar first: row r is (w, x, y, z) = quaternions[4r … 4r + 3]. Quaternions keep the sign they
+   * were read with (normalized as in the panel); the other forms give w ≥ 0 (see quatCanonical).
+   */
+  readonly quaternions: Float64Array;
+  /** The line number of each row in the file. */
+  readonly lines: Uint32Array;
+}
+
+export interface ReadSummary {
+  readonly rowCount: number;
+  /** Rows not read, from the table and from the core, in line order (at most MAX_LISTED_REFUSALS). */
+  readonly refused: readonly Refusal[];
+  readonly refusedCount: number;
+  /** In 'stop' mode, the refusal reading stopped at; else null. */
+  readonly stoppedAt: Refusal | null;
+  /** Quaternions with |‖q‖ − 1| > UNIT_TOLERANCE (a wrong column order often gives these). 0 for the other forms. */
+  readonly nonUnitCount: number;
+  /** Rows whose time is smaller than the previous row's (playback needs time that does not go back). */
+  readonly timeDecreases: number;
+  /** Lines in the file (read before stopping). */
+  readonly lineCount: number;
+}
+
+export interface ReadRotations {
+  readonly series: RotationSeries;
+  readonly summary: ReadSummary;
+}
+
+/** The unit quaternion of one row's numbers (in the spec's own order), by the core. Throws the core's RangeError. */
+export type RowReader = (values: Float64Array, base: number) => Quat;
+
+/** Reads one row of a table laid out by `spec`. For tests and ./convert.ts's round trips. */
+export function rowReader(spec: ColumnSpec): RowReader {
+  const [c0 = 0, c1 = 0, c2 = 0, c3 = 0] = spec.columns;
+  const units = spec.units;
+  switch (spec.form) {
+    case 'quat-wxyz':
+      return (v, b) => quatNormalize([v[b + c0]!, v[b + c1]!, v[b + c2]!, v[b + c3]!]);
+    case 'quat-xyzw':
+      // columns are x, y, z, w
+      return (v, b) => quatNormalize([v[b + c3]!, v[b + c0]!, v[b + c1]!, v[b + c2]!]);
+    case 'euler': {
+      const sequence = spec.sequence;
+      return (v, b) =>
+        quatCanonical(
+          eulerSequenceToQuat([toRadians(v[b + c0]!, units), toRadians(v[b + c1]!, units), toRadians(v[b + c2]!, units)], sequence),
+        );
+    }
+    case 'axisAngle':
+      return (v, b) => quatCanonical(axisAngleToQuat([v[b + c0]!, v[b + c1]!, v[b + c2]!], toRadians(v[b + c3]!, units)));
+    case 'rotvec':
+      return (v, b) => quatCanonical(rotationVectorToQuat([v[b + c0]!, v[b + c1]!, v[b + c2]!]));
+    case 'matrix': {
+      const cs = spec.columns;
+      const passive = spec.matrixMeaning === 'passive';
+      return (v, b) => {
+        const m = cs.map((c) => v[b + c]!) as unknown as Mat3;
+        const q = matrixToQuat(m);
+        // The file holds Rᵀ: q(Rᵀ) = q(R)*, and the message of a refusal names the file's own rows and columns.
+        return passive ? quatCanonical([q[0], -q[1], -q[2], -q[3]]) : q;
+      };
+    }
+  }
+}
+
+/** Rows per step of the chunked reading (so a worker can report progress and take a Cancel between steps). */
+export const ROWS_PER_STEP = 32768;
+
+/**
+ * The rotations of `table` by `spec`, in steps: each step yields the rows done so far; the return value is the
+ * result. Throws RangeError if the spec does not fit the table. `mode` as for the table: in 'stop' mode the first
+ * row the core refuses ends the series (unless the table stopped earlier).
+ */
+export function* readRotationsInSteps(
+  table: NumberTable,
+  spec: ColumnSpec,
+  mode: RefusalMode,
+  rowsPerStep = ROWS_PER_STEP,
+): Generator<number, ReadRotations, void> {
+  requireColumnSpec(spec, table.columnCount);
+  const n = table.rowCount;
+  const stride = table.columnCount;
+  const values = table.values;
+  const read = rowReader(spec);
+  const quaternionForm = spec.form === 'quat-wxyz' || spec.form === 'quat-xyzw';
+  const timeColumn = spec.timeColumn;
+
+  const quaternions = new Float64Array(4 * n);
+  const time = timeColumn === null ? null : new Float64Array(n);
+  const lines = new Uint32Array(n);
+  const refused: Refusal[] = [];
+  let refusedCount = 0;
+  let stoppedAt: Refusal | null = null;
+  let nonUnitCount = 0;
+  let timeDecreases = 0;
+  let kept = 0;
+  const [c0 = 0, c1 = 0, c2 = 0, c3 = 0] = spec.columns;
+
+  for (let r = 0; r < n && stoppedAt === null; r++) {
+    if (r % rowsPerStep === 0 && r > 0) yield r;
+    const base = r * stride;
+    let q: Quat;
+    try {
+      q = read(values, base);
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      refusedCount++;
+      const refusal = { line: table.lines[r]!, reason: error.message };
+      if (refused.length < MAX_LISTED_REFUSALS) refused.push(refusal);
+      if (mode === 'stop') stoppedAt = refusal;
+      continue;
+    }
+    if (quaternionForm) {
+      const norm = quatNorm([values[base + c0]!, values[base + c1]!, values[base + c2]!, values[base + c3]!]);
+      if (!(Math.abs(norm - 1) <= UNIT_TOLERANCE)) nonUnitCount++;
+    }
+    const o = 4 * kept;
+    quaternions[o] = q[0];
+    quaternions[o + 1] = q[1];
+    quaternions[o + 2] = q[2];
+    quaternions[o + 3] = q[3];
+    if (time !== null) {
+      const t = values[base + timeColumn!]!;
+      if (kept > 0 && t < time[kept - 1]!) timeDecreases++;
+      time[kept] = t;
+    }
+    lines[kept] = table.lines[r]!;
+    kept++;
+  }
+
+  // Both lists are in line order; merge them.
+  const merged = [...table.refused, ...refused].sort((a, b) => a.line - b.line).slice(0, MAX_LISTED_REFUSALS);
+  const earliestStop = stoppedAt ?? table.stoppedAt;
+  return {
+    series: {
+      rowCount: kept,
+      time: time === null ? null : time.subarray(0, kept),
+      quaternions: quaternions.subarray(0, 4 * kept),
+      lines: lines.subarray(0, kept),
+    },
+    summary: {
+      rowCount: kept,
+      refused: earliestStop === null ? merged : [earliestStop],
+      refusedCount: earliestStop === null ? table.refusedCount + refusedCount : 1,
+      stoppedAt: earliestStop,
+      nonUnitCount,
+      timeDecreases,
+      lineCount: stoppedAt === null ? table.lineCount : stoppedAt.line,
+    },
+  };
+}
+
+/** Runs a stepped computation to its end at once. */
+export function runSteps<T>(steps: Generator<number, T, void>): T {
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/** readRotationsInSteps at once (tests, small files). */
+export function readRotations(table: NumberTable, spec: ColumnSpec, mode: RefusalMode): ReadRotations {
+  return runSteps(readRotationsInSteps(table, spec, mode));
+}
+
+/** "N rows read, M refused", as the Data region's status says it, then what else the user should know. */
+export function summaryText(summary: ReadSummary, quaternionForm: boolean): string {
+  const rows = (n: number): string => `${n} ${n === 1 ? 'row' : 'rows'}`;
+  const parts = [`${rows(summary.rowCount)} read, ${summary.refusedCount} refused.`];
+  if (summary.stoppedAt !== null) parts.push(`Stopped at line ${summary.stoppedAt.line}: ${summary.stoppedAt.reason}`);
+  if (quaternionForm && summary.nonUnitCount > 0) {
+    parts.push(
+      `${summary.nonUnitCount} of the quaternions ${summary.nonUnitCount === 1 ? 'was' : 'were'} not unit (|‖q‖ − 1| > 1e-6) and ${summary.nonUnitCount === 1 ? 'was' : 'were'} normalized; that often means a wrong column order.`,
+    );
+  }
+  if (summary.timeDecreases > 0) {
+    parts.push(`The time goes back at ${rows(summary.timeDecreases)}.`);
+  }
+  return parts.join(' ');
+}
