@@ -26,7 +26,7 @@ const ELEMENT_STYLES = `
   box-sizing: border-box; max-width: 100%; }
 :host([panel]) { width: 520px; height: auto; }
 .viewer { width: 100%; height: 100%; }
-.arcball-view { width: 100%; height: 100%; max-height: none; aspect-ratio: auto; }
+.arcball-view { box-sizing: border-box; width: 100%; height: 100%; max-height: none; aspect-ratio: auto; }
 :host([panel]) .arcball-view { height: auto; aspect-ratio: 1 / 1; }
 :host([panel]) .arcball-panel { margin-top: 0.6rem; }
 .attribute-notice { position: absolute; top: 0; left: 0; right: 0; z-index: 2; margin: 0; padding: 4px 8px; font-size: 12px;
