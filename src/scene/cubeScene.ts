@@ -18,7 +18,6 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
-  MeshBasicMaterial,
   MeshLambertMaterial,
   PerspectiveCamera,
   Scene,
@@ -205,11 +204,13 @@ export function createCubeScene(): CubeScene {
   const cube = new Group();
   const box = track(atlasBox());
   cube.add(new Mesh(box, track(new MeshLambertMaterial({ map: track(labelAtlas()) }))));
-  const lines = track(new LineBasicMaterial({ vertexColors: true }));
-  cube.add(new LineSegments(track(edgesAndShafts(box)), lines));
-  cube.add(new Mesh(track(arrowheads()), track(new MeshBasicMaterial({ vertexColors: true }))));
+  // One unlit vertex-coloured material (three.js's basic shader, for lines and triangles alike) serves the lines and
+  // the arrowheads: two shader programs in all, to compile before the first frame.
+  const unlit = track(new LineBasicMaterial({ vertexColors: true }));
+  cube.add(new LineSegments(track(edgesAndShafts(box)), unlit));
+  cube.add(new Mesh(track(arrowheads()), unlit));
   scene.add(cube);
-  scene.add(new LineSegments(track(worldAxes()), lines));
+  scene.add(new LineSegments(track(worldAxes()), unlit));
 
   const camera = new PerspectiveCamera(30, 1, 0.1, 100);
   camera.position.set(0, 0, CAMERA_DISTANCE); // looking down −z: screen right = +x, up = +y
