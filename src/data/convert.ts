@@ -40,10 +40,11 @@ export function rowConverter(spec: OutputSpec): RowConverter {
           [w, x, y, z] = quatCanonical(q);
         } else if (signs === 'continuous') {
           if (!first && w * pw + x * px + y * py + z * pz < 0) {
-            w = -w;
-            x = -x;
-            y = -y;
-            z = -z;
+            // `+ 0`: −0 becomes 0, as in quatCanonical.
+            w = -w + 0;
+            x = -x + 0;
+            y = -y + 0;
+            z = -z + 0;
           }
           pw = w;
           px = x;
