@@ -34,7 +34,7 @@ const CONTEXT_ATTRIBUTES: WebGLContextAttributes = {
 };
 
 /** The CSS class of whichever canvas a view shows. */
-export const DRAWING_CLASS = 'view-drawing';
+const DRAWING_CLASS = 'view-drawing';
 
 interface Gpu {
   readonly renderer: WebGLRenderer;
