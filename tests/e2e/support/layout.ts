@@ -31,6 +31,7 @@ export async function overflowingSideways(container: Locator): Promise<string[]>
         visit(el);
       }
     };
+    if (root.shadowRoot) visit(root.shadowRoot);
     visit(root);
     return out;
   });
@@ -48,6 +49,7 @@ export async function cutOffFields(container: Locator): Promise<string[]> {
         if (el.shadowRoot) visit(el.shadowRoot);
       }
     };
+    if (root.shadowRoot) visit(root.shadowRoot);
     visit(root);
     return out;
   });
