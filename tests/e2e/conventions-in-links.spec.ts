@@ -66,7 +66,7 @@ async function expectWrittenLink(page: Page, settings: Partial<Record<SettingKey
 async function openFresh(page: Page, link: string): Promise<void> {
   await page.goto('about:blank');
   await page.goto(`./${link}`);
-  await expect(input(page, 'quat.w')).not.toHaveValue('');
+  await expect(cubeView(page)).toHaveAttribute('data-quaternion', /^\S+$/);
 }
 
 test.beforeEach(async ({ page }) => {
@@ -118,6 +118,20 @@ test.describe('links with settings open with them selected and the rotation read
   }
 });
 
+test.describe('a link with settings entered into the open app', () => {
+  test('applies its settings and reads its rotation in them (hashchange)', async ({ page }) => {
+    await openFresh(page, '#euler=30,20,10');
+    await expectWrittenLink(page, {});
+    await page.evaluate(() => {
+      location.hash = '#euler=10,20,30&seq=XYZ&units=rad';
+    });
+    await expectSettings(page, { seq: 'XYZ', units: 'rad' });
+    await expectRotation(page, threeXYZ(10, 20, 30), 1e-15);
+    await expectWrittenLink(page, { seq: 'XYZ', units: 'rad' });
+    await expect(linkNotice(page)).toHaveCount(0);
+  });
+});
+
 test.describe('links written by the app', () => {
   test('carry exactly the settings that differ from the defaults, as they change', async ({ page }) => {
     await openFresh(page, '#euler=30,20,10');
@@ -134,6 +148,18 @@ test.describe('links written by the app', () => {
     await expectWrittenLink(page, { seq: 'ZXZ', units: 'rad', mat: 'passive' });
     await select(page, 'conventions.preset').selectOption('arcball');
     await expectWrittenLink(page, {});
+  });
+
+  test('the embed\'s "Open full view" carries the settings too', async ({ page }) => {
+    await openFresh(page, '?embed#euler=10,20,30&seq=XYZ&units=rad');
+    const fullView = page.getByRole('link', { name: /Open full view/ });
+    await expect(fullView).toBeVisible();
+    await expect.poll(async () => fragmentParams((await fullView.evaluate((a) => (a as HTMLAnchorElement).href)))).toEqual([
+      ['q', (await cubeView(page).getAttribute('data-quaternion'))!],
+      ['seq', 'XYZ'],
+      ['units', 'rad'],
+    ]);
+    expect(new URL(await fullView.evaluate((a) => (a as HTMLAnchorElement).href)).search).toBe('');
   });
 
   const SEEN: { title: string; change: (page: Page) => Promise<void> }[] = [

@@ -68,6 +68,17 @@ test.describe('three.js Euler angles', () => {
     await expect.poll(() => fieldOrder(page, 'quat')).toEqual(['quat.x', 'quat.y', 'quat.z', 'quat.w']);
   });
 
+  test("typed first and the sequence chosen after, the typed numbers are read in 'XYZ' (they are kept, not replaced)", async ({ page }) => {
+    await openApp(page);
+    for (const [i, value] of ['10', '20', '30'].entries()) await input(page, EULER_FIELDS[i]!).fill(value);
+    await select(page, 'euler.sequence').selectOption('XYZ');
+    await expect.poll(() => fieldLabels(page, 'euler')).toEqual(['1st: φ about x (°)', '2nd: θ about y′ (°)', '3rd: ψ about z″ (°)']);
+    await expectValues(page, EULER_FIELDS, ['10', '20', '30']);
+    await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
+    await apply(page, 'euler');
+    await expectRotation(page, threeQuaternion(10, 20, 30, 'XYZ'), 1e-15);
+  });
+
   test('the seed\'s sequence xyz gives another rotation for the same numbers (the silent mistake this feature ends)', async ({ page }) => {
     await openApp(page);
     for (const [i, value] of ['10', '20', '30'].entries()) await input(page, EULER_FIELDS[i]!).fill(value);
@@ -97,6 +108,24 @@ test.describe('three.js Euler angles', () => {
       }
     });
   }
+});
+
+test.describe("Unity's Quaternion.Euler", () => {
+  test('Quaternion.Euler(10, 20, 30) entered with the Unity preset (zxy: z, x, y = 30, 10, 20) gives its quaternion', async ({ page }) => {
+    // docs.unity3d.com ScriptReference Quaternion.Euler: "rotates z degrees around the z axis, x degrees around the x
+    // axis, and y degrees around the y axis; applied in that order": R = Ry(y)·Rx(x)·Rz(z). Unity's axes are
+    // left-handed, but its quaternion formulas are the same, so the numbers carry over as they are.
+    const expected = hamilton(quatAbout([0, 1, 0], 20), hamilton(quatAbout([1, 0, 0], 10), quatAbout([0, 0, 1], 30)));
+    await openApp(page);
+    await select(page, 'conventions.preset').selectOption('unity');
+    await expect.poll(() => fieldLabels(page, 'euler')).toEqual(['1st: ψ about z (°)', '2nd: φ about x (°)', '3rd: θ about y (°)']);
+    for (const [i, value] of ['30', '10', '20'].entries()) await input(page, EULER_FIELDS[i]!).fill(value);
+    await apply(page, 'euler');
+    await expectRotation(page, expected, 1e-15);
+    const [w, x, y, z] = expected;
+    await expectValues(page, ['quat.x', 'quat.y', 'quat.z', 'quat.w'], [x, y, z, w].map(shown));
+    await expect.poll(() => fieldOrder(page, 'quat')).toEqual(['quat.x', 'quat.y', 'quat.z', 'quat.w']);
+  });
 });
 
 test.describe('a ROS quaternion (x, y, z, w), pasted', () => {

@@ -88,7 +88,7 @@ test.describe('switching settings keeps the rotation bit for bit', () => {
 
         // The angles shown (copied at full precision) compose, by hand, to the rotation held.
         const angles = await copyFormValues(page, 'euler');
-        expect(rotationDistance(sequenceQuat(sequence, angles), q), `${sequence} ${angles.join(', ')}`).toBeLessThanOrEqual(2e-15);
+        expect(rotationDistance(sequenceQuat(sequence, angles), q), `${sequence} ${angles.join(', ')}`).toBeLessThanOrEqual(1e-15);
         for (const [i, name] of EULER_FIELDS.entries()) await expect(input(page, name)).toHaveValue(String(Number(angles[i]!.toFixed(6))));
         seen.add(angles.map((v) => v.toFixed(6)).join());
 
@@ -200,7 +200,7 @@ test.describe('switching settings keeps the rotation bit for bit', () => {
       await expectUnchanged(page, held);
       const angles = await copyFormValues(page, 'euler');
       const degrees = settings.units === 'rad' ? angles.map((a) => a / DEG) : angles;
-      expect(rotationDistance(sequenceQuat(settings['euler.sequence'], degrees), q)).toBeLessThanOrEqual(2e-15);
+      expect(rotationDistance(sequenceQuat(settings['euler.sequence'], degrees), q)).toBeLessThanOrEqual(1e-15);
     }
   });
 
