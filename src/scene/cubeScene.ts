@@ -25,6 +25,8 @@ import {
   type Texture,
 } from 'three';
 import type { Quat } from '../math';
+import type { MotionTurn } from '../ui/motion';
+import type { ViewOverlays } from '../ui/teaching';
 
 /** Face order of BoxGeometry (its groups and its vertices, 4 per face): +x, −x, +y, −y, +z, −z. */
 const FACES = [
@@ -49,8 +51,12 @@ const CAMERA_DISTANCE = 6;
  * overlay, a second cube) are added here and applied in `prepare`.
  */
 export interface ViewDrawState {
-  /** The cube's rotation, [w, x, y, z]. */
+  /** The cube's rotation, [w, x, y, z]: the store's, or what an animation shows. */
   readonly rotation: Quat;
+  /** What is drawn besides the cube. */
+  readonly overlays: ViewOverlays;
+  /** A turn under way or held (Play, an Euler step): its axis and swept arc. */
+  readonly turn: MotionTurn | undefined;
   /** The drawing size, device pixels. */
   readonly width: number;
   readonly height: number;

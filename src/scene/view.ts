@@ -1,17 +1,23 @@
 /**
  * The cube view: in `container`, one interactive element (the surface: focus, pointer and keys go to it) holding the
  * drawing (a canvas the shared renderer puts there and may swap), the world axes' letters, the legend and the arcball
- * circles shown while dragging. Draws only when the rotation or the size changes, at most once per animation frame. The container carries data-quaternion="w,x,y,z" (full precision) for
- * tests and course pages; the surface's accessible description says the rotation in words.
+ * circles shown while dragging. Draws only when what it shows changes (the rotation, a shown rotation, a turn, an
+ * overlay, the size), at most once per animation frame. The container carries data-quaternion="w,x,y,z" (the store's
+ * rotation, full precision) for tests and course pages; while it draws another rotation (an animation, an Euler stage
+ * held), also data-shown-quaternion (the rotation drawn in the last frame) and, while that moves, data-animating="true".
+ * The surface's accessible description says the store's rotation in words.
  */
 
+import type { Quat } from '../math';
 import type { RotationStore } from '../store';
+import type { MotionTurn } from '../ui/motion';
+import type { TeachingView, ViewOverlays } from '../ui/teaching';
 import { formatNumberList } from '../text/numbers';
 import { createAxisLabels } from './axisLabels';
 import { rotationInWords } from './rotationWords';
 import { holdSharedRenderer } from './sharedRenderer';
 
-export interface CubeView {
+export interface CubeView extends TeachingView {
   /** The element the user drags and focuses (role application, or img when read-only). */
   readonly canvas: HTMLElement;
   /** Shows or hides the arcball circles drawn while dragging. */
@@ -57,11 +63,17 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   let laidOut = '';
   let described = '';
   let frame = 0;
+  /** What an animation draws instead of the store's rotation. */
+  let shownRotation: Quat | undefined;
+  let turn: MotionTurn | undefined;
+  let overlays: ViewOverlays = { rotationAxis: false, bodyAxes: true };
 
   const draw = () => {
     frame = 0;
-    const rotation = store.get();
-    const words = `${rotationInWords(rotation)}. ${readonly ? READONLY_VIEW_HELP : VIEW_HELP}`;
+    const rotation = shownRotation ?? store.get();
+    if (shownRotation) container.dataset['shownQuaternion'] = formatNumberList(shownRotation);
+    else delete container.dataset['shownQuaternion'];
+    const words = `${rotationInWords(store.get())}. ${readonly ? READONLY_VIEW_HELP : VIEW_HELP}`;
     if (words !== described) description.textContent = described = words;
     if (cssWidth === 0 || cssHeight === 0) return;
     const size = `${cssWidth}×${cssHeight}`;
@@ -73,7 +85,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
     const dpr = window.devicePixelRatio || 1;
     const width = Math.max(1, Math.round(cssWidth * dpr));
     const height = Math.max(1, Math.round(cssHeight * dpr));
-    const unavailable = renderer.draw({ rotation, width, height }) === 'unavailable';
+    const unavailable = renderer.draw({ rotation, overlays, turn, width, height }) === 'unavailable';
     if (unavailable !== !message.hidden) {
       message.hidden = !unavailable;
       surface.classList.toggle('view-no-webgl', unavailable);
@@ -114,6 +126,21 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
     setDragOverlay(visible) {
       surface.classList.toggle('view-dragging', visible);
     },
+    show(q, animating) {
+      shownRotation = q;
+      if (animating) container.dataset['animating'] = 'true';
+      else delete container.dataset['animating'];
+      invalidate();
+    },
+    setTurn(next) {
+      turn = next;
+      invalidate();
+    },
+    setOverlays(next) {
+      if (sameOverlays(overlays, next)) return;
+      overlays = next;
+      invalidate();
+    },
     dispose() {
       unsubscribe();
       controller.abort();
@@ -122,8 +149,15 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
       renderer.release();
       surface.remove();
       delete container.dataset['quaternion'];
+      delete container.dataset['shownQuaternion'];
+      delete container.dataset['animating'];
     },
   };
+}
+
+function sameOverlays(a: ViewOverlays, b: ViewOverlays): boolean {
+  const sameTarget = a.target === b.target || (a.target !== undefined && b.target !== undefined && a.target.every((v, i) => v === b.target![i]));
+  return a.rotationAxis === b.rotationAxis && a.bodyAxes === b.bodyAxes && a.gimbal === b.gimbal && sameTarget;
 }
 
 const SVG = 'http://www.w3.org/2000/svg';
