@@ -10,6 +10,8 @@ import { describe, expect, it } from 'vitest';
 import * as core from '../../../src/math';
 import * as eulerModule from '../../../src/math/euler';
 import * as eulerSequenceModule from '../../../src/math/eulerSequence';
+// For fast-check's one seed of the suite.
+import './helpers';
 import {
   ORTHONORMAL_TOLERANCE,
   arcballPoint,
