@@ -7,6 +7,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { expect, test } from './support/fixtures';
 import { COS45, dragAcross, elementHostHtml, rotationDistance, serveHostPage, webglContextProblems } from './support/embedding';
+import { cubeSurface } from './support/canvas';
 import { cubeProblem, readCanvasPixels } from './support/pixels';
 
 interface RecordedEvent {
@@ -39,8 +40,9 @@ function shadowView(page: Page, id: string): Locator {
   return viewer(page, id).locator('[data-quaternion]');
 }
 
+/** The element's cube: role application, or img when read-only (support/canvas.ts). */
 function shadowCanvas(page: Page, id: string): Locator {
-  return viewer(page, id).getByRole('img', { name: /^Cube view/ });
+  return cubeSurface(viewer(page, id));
 }
 
 async function property(page: Page, id: string): Promise<number[]> {
@@ -131,31 +133,34 @@ test.describe('attributes', () => {
     const before = await shadowView(page, 'a').getAttribute('data-quaternion');
     const notice = viewer(page, 'a').getByRole('alert');
     await expect(notice).toBeHidden();
-    for (const [name, value] of [
-      ['quaternion', '1,2'],
-      ['quaternion', '0,0,0,0'],
-      ['quaternion', '1,0,0,NaN'],
-      ['quaternion', '<img src=x onerror="window.__pwned=1">'],
-      ['euler', 'a,b,c'],
-      ['euler', '1,2,3,4'],
-      ['euler', ''],
-    ] as const) {
-      await clearEvents(page);
-      await page.evaluate(({ name, value }) => document.querySelector('#a')!.setAttribute(name, value), { name, value });
-      await expect(notice, `${name}="${value}"`).toBeVisible();
-      // It names the attribute and quotes (as text) what was given.
-      await expect(notice).toHaveText(new RegExp(`^arcball-viewer, ${name}=".*": \\S`));
-      await expect(shadowView(page, 'a')).toHaveAttribute('data-quaternion', before!);
-      expect(await property(page, 'a')).toEqual(before!.split(',').map(Number));
-      expect(await events(page)).toEqual([]);
+    // Each attribute's bad values, then a good value of the same attribute, which clears its notice.
+    const attempts: readonly { name: string; bad: readonly string[]; good: string; rotation: readonly number[] }[] = [
+      { name: 'quaternion', bad: ['1,2', '0,0,0,0', '1,0,0,NaN', '<img src=x onerror="window.__pwned=1">'], good: '0,0,0,1', rotation: [0, 0, 0, 1] },
+      { name: 'euler', bad: ['a,b,c', '1,2,3,4', ''], good: '0,90,0', rotation: [COS45, 0, COS45, 0] },
+    ];
+    let held = before!;
+    for (const { name, bad, good, rotation } of attempts) {
+      for (const value of bad) {
+        await clearEvents(page);
+        await page.evaluate(({ name, value }) => document.querySelector('#a')!.setAttribute(name, value), { name, value });
+        await expect(notice, `${name}="${value}"`).toBeVisible();
+        // It names the attribute and quotes (as text) what was given.
+        await expect(notice).toHaveText(new RegExp(`^arcball-viewer, ${name}=".*": \\S`));
+        await expect(shadowView(page, 'a')).toHaveAttribute('data-quaternion', held);
+        expect(await property(page, 'a')).toEqual(held.split(',').map(Number));
+        expect(await events(page)).toEqual([]);
+      }
+      // The notice goes when the attribute is fixed.
+      await page.evaluate(({ name, good }) => document.querySelector('#a')!.setAttribute(name, good), { name, good });
+      await expectRotation(page, 'a', rotation);
+      await expect(notice).toBeHidden();
+      held = (await shadowView(page, 'a').getAttribute('data-quaternion'))!;
     }
     // Shown as text, never as markup.
     expect(await page.evaluate(() => (window as unknown as { __pwned?: unknown }).__pwned)).toBeUndefined();
     await expect(page.locator('img')).toHaveCount(0);
-    // The notice is only in the element that has the bad attribute... and goes when the attribute is fixed.
-    await page.evaluate(() => document.querySelector('#a')!.setAttribute('euler', '0,90,0'));
-    await expectRotation(page, 'a', [COS45, 0, COS45, 0]);
-    await expect(notice).toBeHidden();
+    // The notice is only in the element that has the bad attribute.
+    await expect(viewer(page, 'bad').getByRole('alert')).toBeVisible();
   });
 });
 
@@ -230,6 +235,7 @@ test.describe('the rotationchange event', () => {
     await clearEvents(page);
     await page.evaluate(() => document.querySelector('#a')!.setAttribute('euler', '0,0,90'));
     await expect.poll(() => events(page)).toHaveLength(1);
+    const fromAttribute = await property(page, 'a');
     let [event] = await events(page);
     expect(event!.id).toBe('a');
     expect(event!.detail).toEqual(await property(page, 'a'));
@@ -281,10 +287,11 @@ test.describe('the rotationchange event', () => {
     await expect.poll(() => events(page)).toHaveLength(1);
     expect(await events(page)).toEqual([{ id: 'a', detail: [0.5, 0.5, 0.5, 0.5], property: [0.5, 0.5, 0.5, 0.5] }]);
 
-    // The panel's Reset.
+    // The panel's Reset: back to the rotation the attribute gave (the teacher's start), not the identity.
     await clearEvents(page);
     await viewer(page, 'a').getByRole('button', { name: 'Reset' }).click();
-    await expect.poll(() => events(page)).toEqual([{ id: 'a', detail: [1, 0, 0, 0], property: [1, 0, 0, 0] }]);
+    await expect.poll(() => events(page)).toEqual([{ id: 'a', detail: fromAttribute, property: fromAttribute }]);
+    expect(rotationDistance(fromAttribute, [COS45, 0, 0, COS45])).toBeLessThan(1e-12);
   });
 });
 
@@ -337,7 +344,7 @@ test.describe('panel and readonly', () => {
     }
     await expect(viewer(page, 'plain').getByRole('form')).toHaveCount(0);
     // Only the element with `panel` has forms (page.getByRole pierces the shadow roots too).
-    await expect(page.getByRole('form')).toHaveCount(5);
+    expect(await page.getByRole('form').count()).toBe(await p.getByRole('form').count());
     await expect(p.getByRole('form', { name: 'Euler angles' }).locator('input[name="euler.theta"]')).toHaveValue('45');
     await expect(p.getByRole('form', { name: 'Quaternion' }).locator('input[name="quat.y"]')).toHaveValue('0.382683');
 
@@ -405,12 +412,15 @@ test.describe('panel and readonly', () => {
     expect(await activeViews(page)).toBe(1);
   });
 
-  test('`readonly panel`: the forms show the rotation but cannot apply it', async ({ page }) => {
+  test('`readonly panel`: the forms show the rotation, and offer no Apply and no Reset', async ({ page }) => {
     await openHost(page, `<arcball-viewer id="rp" readonly panel quaternion="0,0,0,1"></arcball-viewer>`);
-    const quat = viewer(page, 'rp').getByRole('form', { name: 'Quaternion' });
+    const rp = viewer(page, 'rp');
+    const quat = rp.getByRole('form', { name: 'Quaternion' });
     await expect(quat.locator('input[name="quat.z"]')).toHaveValue('1');
-    await expect(quat.getByRole('button', { name: 'Apply' })).toBeDisabled();
     await expect(quat.locator('input[name="quat.z"]')).not.toBeEditable();
+    await expect(rp.getByRole('button', { name: 'Apply' })).toHaveCount(0);
+    await expect(rp.getByRole('button', { name: 'Reset' })).toHaveCount(0);
+    await expect(rp.getByRole('img', { name: /^Cube view \(read-only\)/ })).toBeVisible();
   });
 });
 

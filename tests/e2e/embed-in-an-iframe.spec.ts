@@ -7,6 +7,7 @@
 import type { FrameLocator, Locator, Page } from '@playwright/test';
 import { cubeView, expect, readQuaternion, test } from './support/fixtures';
 import { dragAcross, rotationDistance, serveHostPage } from './support/embedding';
+import { cubeSurface } from './support/canvas';
 import { cubeProblem, readCanvasPixels } from './support/pixels';
 
 const DEG = Math.PI / 180;
@@ -24,8 +25,9 @@ function eulerDegToQuat(phi: number, theta: number, psi: number): number[] {
   ];
 }
 
+/** The cube: role application, or img when read-only (support/canvas.ts). */
 function cubeCanvas(scope: Page | FrameLocator): Locator {
-  return scope.getByRole('img', { name: /^Cube view/ });
+  return cubeSurface(scope);
 }
 
 function fullViewLink(scope: Page | FrameLocator): Locator {
@@ -153,15 +155,24 @@ test.describe('?readonly', () => {
     await expect(view).toHaveAttribute('data-quaternion', before!);
   }
 
-  test('a drag and the arrow keys leave the rotation as it is; the forms cannot apply', async ({ page }) => {
+  test('a drag and the arrow keys leave the rotation as it is; the forms show it but have no Apply or Reset', async ({ page }) => {
     await page.goto('./?readonly#axisAngle=0,0,1,180');
     await expectRotation(cubeView(page), [0, 0, 0, 1]);
+    // Read-only, the cube says so in its name, and is an image rather than a control.
+    await expect(page.getByRole('img', { name: /^Cube view \(read-only\)/ })).toBeVisible();
+    await expect(page.getByRole('application', { name: /^Cube view/ })).toHaveCount(0);
     await expectLocked(page);
     const quat = page.getByRole('form', { name: 'Quaternion' });
     await expect(quat).toBeVisible();
-    await expect(quat.getByRole('button', { name: 'Apply' })).toBeDisabled();
+    await expect(quat.locator('input[name="quat.z"]')).toHaveValue('1');
     await expect(quat.locator('input[name="quat.w"]')).not.toBeEditable();
-    await expect(page.getByRole('button', { name: 'Reset' })).toBeDisabled();
+    await expect(page.getByRole('button', { name: 'Apply' })).toHaveCount(0);
+    await expect(page.getByRole('button', { name: 'Reset' })).toHaveCount(0);
+    // Enter in a field applies nothing either.
+    const held = (await cubeView(page).getAttribute('data-quaternion'))!;
+    await quat.locator('input[name="quat.w"]').press('Enter');
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    await expect(cubeView(page)).toHaveAttribute('data-quaternion', held);
   });
 
   test('?embed&readonly: the cube alone, locked, at the fragment\'s rotation', async ({ page }) => {

@@ -2,7 +2,17 @@
  * Reset: back to no rotation, from wherever the user was, including a form with an error in it.
  */
 
-import { IDENTITY_FIELDS, applyForm, expectFields, field, fillForm, form, openApp } from './support/app';
+import {
+  IDENTITY_FIELDS,
+  applyForm,
+  expectFields,
+  field,
+  fillForm,
+  form,
+  gimbalLockNote,
+  openApp,
+  secondSolution,
+} from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
 
 test.beforeEach(async ({ page }) => {
@@ -12,15 +22,24 @@ test.beforeEach(async ({ page }) => {
 test('Reset returns every form and the cube to the identity', async ({ page }) => {
   await applyForm(page, 'euler', ['30', '90', '10']); // also shows the gimbal-lock notice
   await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
-  await expect(form(page, 'euler').getByText(/Gimbal lock/)).toBeVisible();
+  await expect(gimbalLockNote(page)).toBeVisible();
 
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
   await expectFields(page, IDENTITY_FIELDS);
-  await expect(form(page, 'euler').getByText(/Gimbal lock/)).toBeHidden();
-  await expect(form(page, 'euler').getByRole('status', { name: 'Second solution' })).toHaveText(
-    'φ = 180°, θ = 180°, ψ = 180°',
-  );
+  await expect(gimbalLockNote(page)).toBeHidden();
+  // The identity's other branch: (0 + 180°, 180° − 0, 0 + 180°).
+  await expect(secondSolution(page)).toHaveText('Second solution (same rotation): φ = 180°, θ = 180°, ψ = 180°');
+});
+
+test('Reset clears the "rounded input" note of a matrix typed to fewer digits', async ({ page }) => {
+  // Rz(30°) to 3 decimals: a rotation rounded to the digits typed, made exact and said so.
+  await applyForm(page, 'matrix', ['0.866', '-0.5', '0', '0.5', '0.866', '0', '0', '0', '1']);
+  const note = form(page, 'matrix').getByRole('status').filter({ hasText: /^Rounded input: made orthonormal, largest change / });
+  await expect(note).toBeVisible();
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect(note).toBeHidden();
+  await expectFields(page, IDENTITY_FIELDS);
 });
 
 test('Reset clears a pending error and what was typed in that form', async ({ page }) => {
@@ -50,15 +69,17 @@ test('Reset at the identity still clears an error and typed values (the rotation
 });
 
 test('Reset clears the "nearest rotation" message and keeps the chosen unit', async ({ page }) => {
-  await applyForm(page, 'matrix', ['1', '0.02', '0', '0', '1', '0', '0', '0', '1']);
+  // 0.25 in r12, typed to 2 decimals: further from a rotation than rounding to 2 decimals explains.
+  await applyForm(page, 'matrix', ['1', '0.25', '0', '0', '1', '0', '0', '0', '1']);
   await form(page, 'matrix').getByRole('button', { name: 'Use nearest rotation' }).click();
   const status = form(page, 'matrix').getByRole('status').filter({ hasText: 'Applied the nearest rotation' });
   await expect(status).toBeVisible();
-  await page.getByRole('radio', { name: 'radians' }).check();
+  const radians = page.getByRole('group', { name: 'Angle unit (Euler angles, axis angle)' }).getByRole('radio', { name: 'radians', exact: true });
+  await radians.check();
 
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect(status).toBeHidden();
-  await expect(page.getByRole('radio', { name: 'radians' })).toBeChecked();
-  await expect(page.getByLabel('Angle (rad)', { exact: true })).toHaveValue('0');
+  await expect(radians).toBeChecked();
+  await expect(form(page, 'axisAngle').getByLabel('Angle (rad)', { exact: true })).toHaveValue('0');
   await expectFields(page, IDENTITY_FIELDS);
 });

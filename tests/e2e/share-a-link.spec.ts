@@ -7,15 +7,12 @@
 import type { Page } from '@playwright/test';
 import { cubeView, expect, readQuaternion, test } from './support/fixtures';
 import { COS45, dragAcross, rotationDistance } from './support/embedding';
+import { cubeCanvas } from './support/app';
 
 const IDENTITY_NOTICE_END = 'Starting from no rotation (the identity) instead.';
 
 function form(page: Page, name: string) {
   return page.getByRole('form', { name, exact: true });
-}
-
-function cubeCanvas(page: Page) {
-  return page.getByRole('img', { name: /^Cube view/ });
 }
 
 async function applyEuler(page: Page, phi: string, theta: string, psi: string): Promise<void> {
@@ -201,7 +198,7 @@ test.describe('a copied link restores the rotation bit for bit', () => {
     expect(otherErrors, 'the reopened page logged errors').toEqual([]);
   }
 
-  test('when the clipboard refuses, the status says so and gives the link to copy by hand', async ({ page }) => {
+  test('when the clipboard refuses, the status says so and the link is shown selected, to copy by hand', async ({ page }) => {
     await page.addInitScript(() => {
       Object.defineProperty(navigator, 'clipboard', {
         value: { writeText: () => Promise.reject(new DOMException('Write permission denied.', 'NotAllowedError')) },
@@ -209,10 +206,19 @@ test.describe('a copied link restores the rotation bit for bit', () => {
     });
     await page.goto('./#euler=1,2,3');
     await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
+    const fallback = page.getByRole('textbox', { name: 'Link to this rotation' });
+    await expect(fallback).toBeHidden();
     await page.getByRole('button', { name: 'Copy link' }).click();
     const status = page.getByRole('status').filter({ hasText: 'Could not copy' });
     await expect(status).toContainText('Write permission denied.');
-    await expect(status).toContainText(await page.evaluate(() => location.href));
+    await expect(status).toContainText('The link is selected in the field');
+    // The link itself, exactly the address of this rotation, focused and selected whole.
+    await expect(fallback).toBeVisible();
+    await expect(fallback).toBeFocused();
+    await expect(fallback).toHaveValue(await page.evaluate(() => location.href));
+    const [start, end, length] = await fallback.evaluate((el: HTMLInputElement) => [el.selectionStart, el.selectionEnd, el.value.length]);
+    expect([start, end]).toEqual([0, length]);
+    expect(await fallback.inputValue()).toMatch(/#q=[-0-9.e,]+$/);
   });
 
   test('after an awkward Euler rotation (12.345, -67.89, 101.1)', async ({ page }) => {
@@ -297,7 +303,9 @@ test.describe('malformed and hostile links start at the identity with a notice',
       // Nothing injected, nothing run.
       expect(await page.evaluate(() => (window as unknown as { __pwned?: unknown }).__pwned)).toBeUndefined();
       await expect(page.locator('img')).toHaveCount(0);
-      await expect(page.locator('body script')).toHaveCount(0);
+      // The page's own scripts all come from files; none was made from the link.
+      await expect(page.locator('script:not([src])')).toHaveCount(0);
+      await expect(page.locator('script', { hasText: '__pwned' })).toHaveCount(0);
       await expect(notice.locator('*')).toHaveCount(0);
 
       // The fragment now says what is shown.

@@ -12,6 +12,7 @@ import {
   fillForm,
   form,
   openApp,
+  secondSolution,
   type FieldValues,
 } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
@@ -93,7 +94,10 @@ test.describe('typing a rotation into one form updates every other form', () => 
       rotvec: [x, y, z].map((c) => shown((c / sinHalf) * angle)),
     });
     // The other branch: (φ + 180°, 180° − θ, ψ + 180°), wrapped into (−180°, 180°].
-    await expect(form(page, 'euler').getByRole('status', { name: 'Second solution' })).toHaveText('φ = -150°, θ = 160°, ψ = -170°');
+    await expect(secondSolution(page)).toHaveText('Second solution (same rotation): φ = -150°, θ = 160°, ψ = -170°');
+    // A plain note, not a live region: a screen reader is not told it again on every change (issue 7).
+    await expect(secondSolution(page)).not.toHaveAttribute('aria-live');
+    await expect(form(page, 'euler').getByRole('status').filter({ hasText: 'Second solution' })).toHaveCount(0);
   });
 
   test('axis (1, 1, 1) and 120° permute the axes cyclically', async ({ page }) => {

@@ -1,6 +1,6 @@
 /**
  * Helpers that drive the app the way a user does: the five forms found by their accessible names, fields by their
- * public input names, Apply by its role.
+ * public input names, Apply by its role, the Euler form's notes by their words.
  */
 
 import type { Locator, Page } from '@playwright/test';
@@ -49,6 +49,16 @@ export function field(page: Page, name: string): Locator {
 /** The cube's interactive surface: role application, named "Cube view". */
 export function cubeCanvas(page: Page): Locator {
   return page.getByRole('application', { name: /^Cube view/ });
+}
+
+/** The Euler form's note with the other solution: a plain paragraph (not a live region, so not read on every drag). */
+export function secondSolution(page: Page): Locator {
+  return form(page, 'euler').getByText(/^Second solution \(same rotation\): /);
+}
+
+/** The Euler form's gimbal-lock note: a plain paragraph (its appearance is said in the polite live region). */
+export function gimbalLockNote(page: Page): Locator {
+  return form(page, 'euler').getByText(/^Gimbal lock: /);
 }
 
 /** Opens the app and waits until it shows the identity. */
