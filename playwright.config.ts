@@ -7,6 +7,8 @@ const PORT = Number(process.env['E2E_PORT'] || 4173);
 
 export default defineConfig({
   testDir: 'tests/e2e',
+  // Beside the build folder, so parallel runs (E2E_PORT, ARCBALL_OUT_DIR) do not delete each other's results.
+  outputDir: process.env['ARCBALL_OUT_DIR'] ? `${process.env['ARCBALL_OUT_DIR']}-results` : 'test-results',
   fullyParallel: true,
   forbidOnly: !!process.env['CI'],
   retries: 0,
@@ -36,7 +38,8 @@ export default defineConfig({
   // The app built from the current sources, then served as a course site would serve it. Never an older build or a
   // server already running: the run always tests what is in the working tree.
   webServer: {
-    command: `npm run build:app && npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
+    // --bypass-lock: Vite refuses a second preview of the same project, even of another build folder.
+    command: `npm run build:app && npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 180_000,

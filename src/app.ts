@@ -1,35 +1,58 @@
 /**
- * One ARCBALL: the form panel and a cube view with arcball controls, all on one rotation store and one conventions
- * store. Used by the page (src/main.ts) and by each <arcball-viewer> element. The panel is mounted first, so the
- * converter works even where the cube cannot be drawn.
+ * One ARCBALL: the form panel, the teaching tools and a cube view with arcball controls, all on one rotation store
+ * and the stores beside it (conventions, what is shown, an exercise). Used by the page (src/main.ts) and by each
+ * <arcball-viewer> element. The panel is mounted first, so the converter works even where the cube cannot be drawn.
  */
 
+import { createHistory, type History } from './history';
 import type { Quat } from './math';
 import { connectArcballControls } from './scene/arcballControls';
 import { rotationInWords } from './scene/rotationWords';
 import { connectView } from './scene/view';
-import type { ConventionsStore, RotationStore } from './store';
-import type { FormId } from './text/forms';
+import type { ConventionsStore, RotationStore, Store } from './store';
+import { FORMS, type FormId } from './text/forms';
 import { connectAnnouncer, connectRotationAnnouncements } from './ui/announcer';
 import { connectCodeExport } from './ui/codeExport';
+import type { Exercise } from './ui/exercise';
 import { connectPanel } from './ui/panel';
+import type { ShowOptions } from './ui/showOptions';
+import { connectTeaching } from './ui/teaching';
+import { connectTurnForm } from './ui/turnForm';
+
+export interface MountStores {
+  readonly rotation: RotationStore;
+  readonly conventions: ConventionsStore;
+  readonly show: Store<ShowOptions>;
+  readonly exercise: Store<Exercise>;
+  /** Undo and redo; kept by the caller so that a remount keeps the steps. */
+  readonly history: History;
+}
 
 export interface MountOptions {
   /** Where the cube goes; it fills this element. */
   readonly viewRoot: HTMLElement;
   /** Where the forms go; omit for a cube alone. */
   readonly panelRoot?: HTMLElement;
+  /** Where the teaching tools go (Undo, Redo, Play, Euler steps, what is shown, the exercise). */
+  readonly toolsRoot?: HTMLElement;
+  /** Where keyboard shortcuts are heard: the page, or an element's shadow root. */
+  readonly keyRoot: Document | ShadowRoot;
   /** No dragging, no keyboard, no applying. */
   readonly readonly?: boolean;
-  /** The forms the panel shows, in order (default: all five). */
+  /** The forms the panel shows, in order (default: all five); an exercise's hidden forms are left out. */
   readonly forms?: readonly FormId[];
   /** Forms that fold, for course pages. */
   readonly compact?: boolean;
   /** Where Reset goes (default: the identity). */
   readonly resetRotation?: () => Quat;
+  /** Called each time the rotation comes within an exercise's tolerance of its target. */
+  readonly onTargetMatch?: () => void;
 }
 
-export function mountArcball(store: RotationStore, conventions: ConventionsStore, options: MountOptions): () => void {
+export { createHistory };
+
+export function mountArcball(stores: MountStores, options: MountOptions): () => void {
+  const { rotation: store, conventions, history } = stores;
   const readonly = options.readonly ?? false;
   const disposers: (() => void)[] = [];
   // In the view's container: the panel (and anything else mounted in its root) replaces its root's children.
@@ -38,16 +61,31 @@ export function mountArcball(store: RotationStore, conventions: ConventionsStore
   const announcements = connectRotationAnnouncements(store, announcer, rotationInWords);
   disposers.push(announcements.dispose);
   if (options.panelRoot) {
+    const hidden = new Set(stores.exercise.get().hiddenForms);
+    const forms = (options.forms ?? FORMS.map((f) => f.id)).filter((id) => !hidden.has(id));
     disposers.push(
       connectPanel(options.panelRoot, store, conventions, {
         readonly,
         announce: announcer.announce,
-        ...(options.forms ? { forms: options.forms } : {}),
+        forms,
         ...(options.compact ? { compact: true } : {}),
         ...(options.resetRotation ? { resetRotation: options.resetRotation } : {}),
       }),
     );
-    if (!options.compact) {
+    const turnRoot = document.createElement('div');
+    if (options.compact) {
+      // Folded like the forms: a course page's panel stays short.
+      const fold = document.createElement('details');
+      fold.className = 'rep-fold';
+      const summary = document.createElement('summary');
+      summary.textContent = 'Turn by';
+      fold.append(summary, turnRoot);
+      options.panelRoot.append(fold);
+    } else {
+      options.panelRoot.append(turnRoot);
+    }
+    disposers.push(connectTurnForm(turnRoot, store, conventions, { readonly }));
+    if (!options.compact && !stores.exercise.get().hideNumbers) {
       const codeRoot = document.createElement('div');
       options.panelRoot.append(codeRoot);
       disposers.push(connectCodeExport(codeRoot, store, conventions));
@@ -55,15 +93,38 @@ export function mountArcball(store: RotationStore, conventions: ConventionsStore
   }
   const view = connectView(options.viewRoot, store, { readonly });
   disposers.push(view.dispose);
+  /** A drag, a burst of keys: one undo step, and the rotation said once it ends. */
+  const gesture = (active: boolean) => {
+    if (active) history.begin();
+    else history.end();
+    announcements.setBusy(active);
+  };
+  disposers.push(
+    connectTeaching(view, stores, {
+      ...(options.toolsRoot ? { toolsRoot: options.toolsRoot } : {}),
+      viewRoot: options.viewRoot,
+      keyRoot: options.keyRoot,
+      readonly,
+      announce: announcer.announce,
+      onActivity: () => {},
+      ...(options.onTargetMatch ? { onTargetMatch: options.onTargetMatch } : {}),
+    }),
+  );
   if (!readonly) {
     const controls = connectArcballControls(view.canvas, store, {
       onDragChange: (dragging) => {
         view.setDragOverlay(dragging);
-        announcements.setBusy(dragging);
+        gesture(dragging);
       },
+      onKeyBurstChange: gesture,
     });
     disposers.push(controls.dispose);
   }
-  // Last in, first out; a copy, so disposing twice is harmless and in the same order.
-  return () => [...disposers].reverse().forEach((dispose) => dispose());
+  let disposed = false;
+  return () => {
+    if (disposed) return;
+    disposed = true;
+    // Last in, first out.
+    [...disposers].reverse().forEach((dispose) => dispose());
+  };
 }

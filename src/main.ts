@@ -1,14 +1,16 @@
 /**
- * The page: wires the stores, the cube, the panel and the URL together. ?embed shows the cube alone; ?readonly
- * locks it; ?forms=euler,quat chooses the forms.
+ * The page: wires the stores, the cube, the panel, the teaching tools and the URL together. ?embed shows the cube
+ * alone; ?readonly locks it; ?forms=euler,quat chooses the forms.
  */
 
 import './ui/styles.css';
-import { mountArcball } from './app';
+import { createHistory, mountArcball } from './app';
 import { createConventionsStore, createRotationStore } from './store';
-import { parseFormList } from './text/forms';
+import { parseFormList, type FormId } from './text/forms';
 import { connectConventionsMemory, localStorageIfAllowed } from './ui/conventionsMemory';
+import { connectExerciseLink, createExerciseStore, exerciseLinkExtension } from './ui/exercise';
 import { connectCopyLink, connectFullViewLink, connectUrlState } from './ui/share';
+import { createShowStore, showLinkExtension } from './ui/showOptions';
 
 const byId = <T extends HTMLElement>(id: string): T => {
   const el = document.getElementById(id);
@@ -21,13 +23,18 @@ const embed = params.has('embed');
 const readonly = params.has('readonly');
 document.documentElement.classList.toggle('embed', embed);
 
-const store = createRotationStore();
+const rotation = createRotationStore();
 const conventions = createConventionsStore();
+const show = createShowStore();
+const exercise = createExerciseStore();
+const extensions = [showLinkExtension(show), exerciseLinkExtension(exercise, conventions)];
 const notice = byId('link-notice');
 connectConventionsMemory(conventions, localStorageIfAllowed());
-connectUrlState(store, conventions, { notice });
+connectUrlState(rotation, conventions, { notice, extensions });
+// The link's rotation is the exercise's start: undo goes no further back.
+const history = createHistory(rotation);
 
-let forms;
+let forms: FormId[] | undefined;
 const formsParam = params.get('forms');
 if (formsParam !== null) {
   try {
@@ -39,20 +46,35 @@ if (formsParam !== null) {
   }
 }
 
-mountArcball(store, conventions, {
-  viewRoot: byId('view'),
-  ...(embed ? {} : { panelRoot: byId('panel') }),
-  readonly,
-  ...(forms ? { forms } : {}),
-});
+mountArcball(
+  { rotation, conventions, show, exercise, history },
+  {
+    viewRoot: byId('view'),
+    keyRoot: document,
+    ...(embed ? {} : { panelRoot: byId('panel'), toolsRoot: byId('tools') }),
+    readonly,
+    ...(forms ? { forms } : {}),
+  },
+);
 if (embed) {
   const fullView = byId<HTMLAnchorElement>('full-view');
   fullView.hidden = false;
-  connectFullViewLink(fullView, store, conventions);
+  connectFullViewLink(fullView, rotation, conventions);
 } else {
   connectCopyLink(
     { button: byId<HTMLButtonElement>('copy-link'), status: byId('copy-status'), fallback: byId<HTMLInputElement>('copy-link-text') },
-    store,
+    rotation,
+    conventions,
+    extensions,
+  );
+  connectExerciseLink(
+    {
+      make: byId<HTMLButtonElement>('make-exercise'),
+      setStart: byId<HTMLButtonElement>('set-exercise-start'),
+      status: byId('copy-status'),
+      fallback: byId<HTMLInputElement>('copy-link-text'),
+    },
+    rotation,
     conventions,
   );
 }

@@ -5,20 +5,25 @@
  * euler="a,b,c" (in euler-sequence and units), axis-angle="x,y,z,angle" (angle in units), rotvec="x,y,z" (radians),
  * matrix="r11,…,r33" (row-major, in matrix-meaning). Given together in the page's HTML, the first of quaternion,
  * matrix, axis-angle, rotvec, euler wins, and a notice says so; changed later, the one changed wins.
- * Convention attributes: euler-sequence, quaternion-order, matrix-meaning, units. Layout: panel, compact, forms,
- * readonly. Reset returns to the rotation the attributes give (the teacher's start).
+ * Convention attributes: euler-sequence, quaternion-order, matrix-meaning, units. Layout: panel (the forms and the
+ * teaching tools), compact, forms, readonly, show="axis,bodyAxes,gimbal". Exercises: target="w,x,y,z" (in
+ * quaternion-order) or target-euler="a,b,c", tol (degrees, default 2), exercise (hide the target's numbers),
+ * hide="euler,…" (forms not shown). Reset returns to the rotation the attributes give (the teacher's start).
  * Property: quaternion ([w, x, y, z]; setting normalizes, and a bad value throws RangeError and changes nothing).
- * Event: rotationchange, detail.quaternion = [w, x, y, z], on every change from any source.
+ * Events: rotationchange, detail.quaternion = [w, x, y, z], on every change from any source; targetmatch, detail
+ * { quaternion, distanceDeg }, each time the rotation comes within the tolerance of the target.
  */
 
-import { mountArcball } from '../app';
-import { IDENTITY_QUAT, parseEulerSequence, type Quat } from '../math';
+import { createHistory, mountArcball } from '../app';
+import { IDENTITY_QUAT, parseEulerSequence, quatAngleBetween, type Quat } from '../math';
 import { sharedRendererHolderCount } from '../scene/sharedRenderer';
 import { createConventionsStore, createRotationStore } from '../store';
 import { DEFAULT_CONVENTIONS, type Conventions } from '../text/conventions';
 import { parseFormList, type FormId } from '../text/forms';
 import { shorten } from '../text/numbers';
 import { readRotationText } from '../text/rotationText';
+import { createExerciseStore, readExercise } from '../ui/exercise';
+import { createShowStore, DEFAULT_SHOW, parseShowList } from '../ui/showOptions';
 import styles from '../ui/styles.css?inline';
 
 const ELEMENT_STYLES = `
@@ -47,6 +52,12 @@ export interface RotationChangeDetail {
   readonly quaternion: [number, number, number, number];
 }
 
+export interface TargetMatchDetail {
+  readonly quaternion: [number, number, number, number];
+  /** The geodesic angle to the target, in degrees. */
+  readonly distanceDeg: number;
+}
+
 /** Rotation attributes, in the order that decides which wins when the page's HTML gives several. */
 const ROTATION_ATTRIBUTES = {
   quaternion: 'quat',
@@ -72,12 +83,22 @@ const CONVENTION_ATTRIBUTES: { readonly [name: string]: { key: keyof Conventions
 };
 
 const LAYOUT_ATTRIBUTES = ['panel', 'readonly', 'compact', 'forms'];
+/** Exercise attributes, and the link parameter each stands for (read by the same code as links). */
+const EXERCISE_ATTRIBUTES: Readonly<Record<string, string>> = {
+  target: 'target-q',
+  'target-euler': 'target-euler',
+  tol: 'tol',
+  exercise: 'exercise',
+  hide: 'hide',
+};
 
 export class ArcballViewer extends HTMLElement {
   static readonly observedAttributes = [
     ...Object.keys(ROTATION_ATTRIBUTES),
     ...Object.keys(CONVENTION_ATTRIBUTES),
     ...LAYOUT_ATTRIBUTES,
+    'show',
+    ...Object.keys(EXERCISE_ATTRIBUTES),
   ];
 
   /** Views on the page holding the shared WebGL renderer (0 when none: the context is released). */
@@ -87,8 +108,12 @@ export class ArcballViewer extends HTMLElement {
 
   readonly #store = createRotationStore();
   readonly #conventions = createConventionsStore();
+  readonly #show = createShowStore();
+  readonly #exercise = createExerciseStore();
+  readonly #history = createHistory(this.#store);
   readonly #viewRoot = document.createElement('div');
   readonly #panelRoot = document.createElement('div');
+  readonly #toolsRoot = document.createElement('div');
   readonly #notice = document.createElement('p');
   /** What each attribute said was wrong (shown together). */
   readonly #problems = new Map<string, string>();
@@ -105,10 +130,11 @@ export class ArcballViewer extends HTMLElement {
     viewer.className = 'viewer';
     this.#viewRoot.className = 'arcball-view';
     this.#panelRoot.className = 'arcball-panel';
+    this.#toolsRoot.className = 'arcball-tools';
     this.#notice.className = 'attribute-notice';
     this.#notice.setAttribute('role', 'alert');
     this.#notice.hidden = true;
-    viewer.append(this.#viewRoot, this.#panelRoot);
+    viewer.append(this.#viewRoot, this.#toolsRoot, this.#panelRoot);
     shadow.append(this.#notice, viewer);
     this.#store.listen((q) => {
       const detail: RotationChangeDetail = { quaternion: [...q] };
@@ -132,6 +158,8 @@ export class ArcballViewer extends HTMLElement {
       this.#started = true;
       for (const name of Object.keys(CONVENTION_ATTRIBUTES)) this.#applyConventionAttribute(name);
       this.#applyStartRotation();
+      this.#applyShowAttribute();
+      this.#applyExerciseAttributes();
       // A page may have set `quaternion` before this script defined the element: that value then shadows the
       // property on the instance. Take it, and set it through the property; a bad one is refused like any other.
       if (Object.hasOwn(this, 'quaternion')) {
@@ -161,7 +189,18 @@ export class ArcballViewer extends HTMLElement {
       if (value !== null) this.#applyRotationAttribute(name as RotationAttribute, value);
     } else if (Object.hasOwn(CONVENTION_ATTRIBUTES, name)) {
       this.#applyConventionAttribute(name);
-    } else if (this.#unmount) {
+    } else if (name === 'show') {
+      this.#applyShowAttribute();
+    } else if (Object.hasOwn(EXERCISE_ATTRIBUTES, name)) {
+      this.#applyExerciseAttributes();
+      if (name === 'hide' || name === 'exercise') this.#remount();
+    } else {
+      this.#remount();
+    }
+  }
+
+  #remount(): void {
+    if (this.#unmount) {
       this.#unmount();
       this.#unmount = undefined;
       this.#mount();
@@ -184,14 +223,50 @@ export class ArcballViewer extends HTMLElement {
       }
     }
     this.#showProblems();
-    this.#unmount = mountArcball(this.#store, this.#conventions, {
-      viewRoot: this.#viewRoot,
-      ...(panel ? { panelRoot: this.#panelRoot } : {}),
-      readonly: this.hasAttribute('readonly'),
-      compact: this.hasAttribute('compact'),
-      ...(forms ? { forms } : {}),
-      resetRotation: () => this.#start,
-    });
+    this.#toolsRoot.hidden = !panel;
+    this.#unmount = mountArcball(
+      { rotation: this.#store, conventions: this.#conventions, show: this.#show, exercise: this.#exercise, history: this.#history },
+      {
+        viewRoot: this.#viewRoot,
+        keyRoot: this.shadowRoot!,
+        ...(panel ? { panelRoot: this.#panelRoot, toolsRoot: this.#toolsRoot } : {}),
+        readonly: this.hasAttribute('readonly'),
+        compact: this.hasAttribute('compact'),
+        ...(forms ? { forms } : {}),
+        resetRotation: () => this.#start,
+        onTargetMatch: () => {
+          const target = this.#exercise.get().target;
+          if (!target) return;
+          const detail: TargetMatchDetail = {
+            quaternion: [...this.#store.get()],
+            distanceDeg: (quatAngleBetween(this.#store.get(), target) * 180) / Math.PI,
+          };
+          this.dispatchEvent(new CustomEvent('targetmatch', { detail, bubbles: true, composed: true }));
+        },
+      },
+    );
+  }
+
+  #applyShowAttribute(): void {
+    const value = this.getAttribute('show');
+    try {
+      this.#show.set(value === null ? DEFAULT_SHOW : parseShowList(value, `arcball-viewer, show="${shorten(value)}"`));
+      this.#setProblem('show', undefined);
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      this.#setProblem('show', error.message);
+    }
+  }
+
+  /** The exercise attributes, read by the same code as a link's target-…=, tol=, exercise and hide=. */
+  #applyExerciseAttributes(): void {
+    const params = new Map<string, string>();
+    for (const [attribute, key] of Object.entries(EXERCISE_ATTRIBUTES)) {
+      const value = this.getAttribute(attribute);
+      if (value !== null) params.set(key, value);
+    }
+    const problems = readExercise(params, this.#conventions, this.#exercise);
+    this.#setProblem('exercise', problems.length ? `arcball-viewer: ${problems.join(' ')}` : undefined);
   }
 
   /** The rotation attributes of the page's HTML: the first given wins; a notice says so when there are several. */
@@ -253,5 +328,6 @@ declare global {
   }
   interface HTMLElementEventMap {
     rotationchange: CustomEvent<RotationChangeDetail>;
+    targetmatch: CustomEvent<TargetMatchDetail>;
   }
 }

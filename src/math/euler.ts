@@ -24,7 +24,7 @@
 import { quatToMatrix } from './quaternion';
 import { eulerParameters, type EulerParameters } from './eulerSequence';
 import { GIMBAL_LOCK_COS, type Euler, type EulerSequence, type EulerSolutions, type Mat3, type Quat, type Vec3 } from './types';
-import { requireFinite, requireRotation } from './validate';
+import { describeValue, requireFinite, requireRotation } from './validate';
 
 /** Both solutions of matrixToEulerSequence, angles in letter order. */
 export interface EulerSequenceSolutions {
@@ -288,6 +288,9 @@ export function gimbalLockCombination(sequence: EulerSequence, solution: Vec3): 
 // permutation is the identity and ε = 1, so they call the base directly.
 
 function requireEuler(e: Euler): void {
+  if (typeof e !== 'object' || e === null) {
+    throw new RangeError(`The Euler angles must be an object { phi, theta, psi }, but they are ${describeValue(e)}.`);
+  }
   requireFinite(e.phi, 'The angle φ (phi, about x)');
   requireFinite(e.theta, 'The angle θ (theta, about y)');
   requireFinite(e.psi, 'The angle ψ (psi, about z)');

@@ -7,7 +7,7 @@ import { axisAngleToQuat, quatToAxisAngle } from './axisAngle';
 import { describeEulerSequence } from './eulerSequence';
 import { quatMultiply, quatNormalize } from './quaternion';
 import type { EulerSequence, Quat, Vec3 } from './types';
-import { requireFinite, requireQuat, requireVec3 } from './validate';
+import { describeValue, requireFinite, requireQuat, requireVec3 } from './validate';
 
 /**
  * The rotation a fraction t of the way from a to b along the shortest arc, at constant angular speed
@@ -23,6 +23,7 @@ export function quatSlerp(a: Quat, b: Quat, t: number): Quat {
   const delta = quatMultiply([ua[0], -ua[1], -ua[2], -ua[3]], ub);
   // quatToAxisAngle takes the shorter of ±delta: angle ∈ [0, π].
   const { axis, angle } = quatToAxisAngle(delta);
+  if (!Number.isFinite(t * angle)) throw new RangeError(`The fraction t is ${t}, too large to turn by.`);
   return quatMultiply(ua, axisAngleToQuat(axis, t * angle));
 }
 
@@ -85,6 +86,10 @@ export function eulerStages(anglesRad: Vec3, sequence: EulerSequence): EulerStag
 /** The rotation a fraction t ∈ [0, 1] through turn k (0, 1, 2) of `stages`: R_axis(t·angle) ⊗ stage k. */
 export function eulerStageAt(stages: EulerStages, k: 0 | 1 | 2, t: number): Quat {
   requireFinite(t, 'The fraction t');
+  if (k !== 0 && k !== 1 && k !== 2) throw new RangeError(`The turn must be 0, 1 or 2, but it is ${describeValue(k)}.`);
+  if (typeof stages !== 'object' || stages === null || !Array.isArray(stages.turns)) {
+    throw new RangeError(`The stages must come from eulerStages, but they are ${describeValue(stages)}.`);
+  }
   const turn = stages.turns[k];
   return quatMultiply(axisAngleToQuat(turn.axis, t * turn.angleRad), stages.stages[k]);
 }

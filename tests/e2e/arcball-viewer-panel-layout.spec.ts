@@ -90,7 +90,7 @@ test('compact folds the forms: the first open, the others one click away', async
   await openHost(page, `<arcball-viewer id="c" panel compact euler="30,20,10"></arcball-viewer>`);
   const element = viewer(page, 'c');
   const summaries = element.locator('details > summary');
-  await expect(summaries).toHaveText(['Euler angles', 'Euler axis and angle', 'Quaternion', 'Rotation vector', 'Rotation matrix']);
+  await expect(summaries).toHaveText(['Euler angles', 'Euler axis and angle', 'Quaternion', 'Rotation vector', 'Rotation matrix', 'Turn by']);
   await expect(element.getByRole('form', { name: 'Euler angles', exact: true })).toBeVisible();
   await expect(element.getByRole('form', { name: 'Quaternion', exact: true })).toBeHidden();
   await summaries.filter({ hasText: 'Quaternion' }).click();

@@ -487,3 +487,10 @@ describe("the seed's functions are the 'xyz' case and keep their numbers bit for
     );
   });
 });
+
+describe('the seed functions refuse what is not an Euler object', () => {
+  it.each([null, undefined, 3, 'xyz'])('eulerToMatrix(%s) and eulerToQuat(%s) throw a RangeError that says what they got', (value) => {
+    expect(() => eulerToMatrix(value as never)).toThrow(/The Euler angles must be an object/);
+    expect(() => eulerToQuat(value as never)).toThrow(RangeError);
+  });
+});

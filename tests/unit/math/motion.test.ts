@@ -43,11 +43,19 @@ describe('quatSlerp', () => {
   it('refuses a zero quaternion and a non-finite t with a RangeError', () => {
     expect(() => quatSlerp([0, 0, 0, 0], [1, 0, 0, 0], 0.5)).toThrow(RangeError);
     expect(() => quatSlerp([1, 0, 0, 0], [1, 0, 0, 0], NaN)).toThrow(/fraction t/);
+    // t · angle overflows: said as a bad t, not as an infinite angle.
+    expect(() => quatSlerp([1, 0, 0, 0], quatAbout(Z, 90), 1.5e308)).toThrow(/fraction t is 1\.5e\+308/);
   });
 });
 
 describe('eulerStages', () => {
   const [phi, theta, psi] = [30, 20, 10];
+  it('eulerStageAt refuses a turn that is not 0, 1 or 2, and stages that are not stages, with a RangeError', () => {
+    const stages = eulerStages([0.1, 0.2, 0.3], 'xyz');
+    expect(() => eulerStageAt(stages, 5 as 0, 0.5)).toThrow(RangeError);
+    expect(() => eulerStageAt(null as unknown as typeof stages, 0, 0.5)).toThrow(/stages must come from eulerStages/);
+  });
+
   it("extrinsic 'xyz': stage 1 = Rx(φ), stage 2 = Ry(θ)·Rx(φ), stage 3 = Rz(ψ)·Ry(θ)·Rx(φ), about fixed axes", () => {
     const { stages, turns } = eulerStages([phi * DEG, theta * DEG, psi * DEG], 'xyz');
     const expected = [

@@ -1,0 +1,198 @@
+/**
+ * Exercises for course pages: a target rotation (the view shows it as a ghost cube), the distance to it, and a
+ * "Matched" message within a tolerance. In exercise mode the target's numbers are shown nowhere, so the student must
+ * find the rotation; hide= takes forms away, so it must be typed in the ones left. "Make exercise link" writes such
+ * a link from the current rotation.
+ */
+
+import { IDENTITY_QUAT, quatAngleBetween, type Quat } from '../math';
+import { rotationInWords } from '../scene/rotationWords';
+import { createStore, type ConventionsStore, type RotationStore, type Store } from '../store';
+import { parseFormList, type FormId } from '../text/forms';
+import { formatLink } from '../text/link';
+import { formatExact, parseNumber } from '../text/numbers';
+import { readRotationText, writeRotationText } from '../text/rotationText';
+import { copyText } from './clipboard';
+import { element } from './dom';
+import type { LinkExtension } from './share';
+
+export interface Exercise {
+  readonly target?: Quat;
+  /** Matched when the geodesic angle to the target is at most this. */
+  readonly toleranceDeg: number;
+  /** Exercise mode: the target's numbers are not shown. */
+  readonly hideNumbers: boolean;
+  /** Forms not shown. */
+  readonly hiddenForms: readonly FormId[];
+}
+
+export const DEFAULT_TOLERANCE_DEG = 2;
+export const NO_EXERCISE: Exercise = { toleranceDeg: DEFAULT_TOLERANCE_DEG, hideNumbers: false, hiddenForms: [] };
+
+export function createExerciseStore(initial: Exercise = NO_EXERCISE): Store<Exercise> {
+  return createStore(initial);
+}
+
+/** Target keys in links: target-q=, target-euler=, … (each read in the link's settings, like the rotation). */
+export const TARGET_KEYS: Readonly<Record<string, Parameters<typeof readRotationText>[0]>> = {
+  'target-q': 'quat',
+  'target-euler': 'euler',
+  'target-axisAngle': 'axisAngle',
+  'target-rotvec': 'rotvec',
+  'target-matrix': 'matrix',
+};
+
+/** The tolerance in degrees: a number in (0, 180]. Throws RangeError naming `what`. */
+export function parseTolerance(text: string, what: string): number {
+  const value = parseNumber(text, what);
+  if (!(value > 0 && value <= 180)) throw new RangeError(`${what} must be an angle in degrees above 0 and at most 180, not ${value}.`);
+  return value;
+}
+
+/** Reads the exercise parameters of a link (or the element's attributes, by the same names); returns the problems. */
+export function readExercise(params: ReadonlyMap<string, string>, conventions: ConventionsStore, exercise: Store<Exercise>): string[] {
+  const problems: string[] = [];
+  let next: Exercise = NO_EXERCISE;
+  for (const [key, id] of Object.entries(TARGET_KEYS)) {
+    const value = params.get(key);
+    if (value === undefined) continue;
+    try {
+      next = { ...next, target: readRotationText(id, value, conventions.get(), `The target ${key}=`).rotation };
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      problems.push(error.message);
+    }
+  }
+  const tol = params.get('tol');
+  if (tol !== undefined) {
+    try {
+      next = { ...next, toleranceDeg: parseTolerance(tol, 'The tolerance tol=') };
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      problems.push(error.message);
+    }
+  }
+  const hide = params.get('hide');
+  if (hide !== undefined) {
+    try {
+      next = { ...next, hiddenForms: parseFormList(hide, 'hide=') };
+    } catch (error) {
+      if (!(error instanceof RangeError)) throw error;
+      problems.push(error.message);
+    }
+  }
+  next = { ...next, hideNumbers: params.has('exercise') };
+  exercise.set(next);
+  return problems;
+}
+
+export function exerciseLinkExtension(exercise: Store<Exercise>, conventions: ConventionsStore): LinkExtension {
+  return {
+    keys: [...Object.keys(TARGET_KEYS), 'tol', 'exercise', 'hide'],
+    read: (params) => readExercise(params, conventions, exercise),
+    write() {
+      const e = exercise.get();
+      const out: [string, string][] = [];
+      if (e.target) out.push(['target-q', writeRotationText('quat', e.target, conventions.get())]);
+      if (e.toleranceDeg !== DEFAULT_TOLERANCE_DEG) out.push(['tol', formatExact(e.toleranceDeg)]);
+      if (e.hideNumbers) out.push(['exercise', '']);
+      if (e.hiddenForms.length > 0) out.push(['hide', e.hiddenForms.join(',')]);
+      return out;
+    },
+    listen: (listener) => exercise.listen(listener),
+  };
+}
+
+export interface ExerciseStatusOptions {
+  /** Gets data-target-distance (degrees, full precision). */
+  readonly viewRoot: HTMLElement;
+  /** Called each time the rotation comes within the tolerance (from outside it). */
+  readonly onMatch?: () => void;
+  readonly announce?: (text: string) => void;
+}
+
+/** "Distance to target: 12.3°" and, within the tolerance, "Matched" (role="status"). */
+export function connectExerciseStatus(
+  root: HTMLElement,
+  store: RotationStore,
+  exercise: Store<Exercise>,
+  { viewRoot, onMatch, announce }: ExerciseStatusOptions,
+): () => void {
+  const target = element('p', { class: 'exercise-target' });
+  const distance = element('p', { class: 'exercise-distance' });
+  const matched = element('p', { class: 'exercise-matched', role: 'status' });
+  const box = element('section', { class: 'exercise', 'aria-label': 'Exercise' }, target, distance, matched);
+  root.replaceChildren(box);
+  let wasMatched = false;
+  let frame = 0;
+  const refresh = () => {
+    frame = 0;
+    const e = exercise.get();
+    box.hidden = !e.target;
+    if (!e.target) {
+      delete viewRoot.dataset['targetDistance'];
+      wasMatched = false;
+      return;
+    }
+    const degrees = (quatAngleBetween(store.get(), e.target) * 180) / Math.PI;
+    viewRoot.dataset['targetDistance'] = formatExact(degrees);
+    target.textContent = e.hideNumbers
+      ? 'Turn the cube to match the ghost cube (the target).'
+      : `Target (the ghost cube): ${rotationInWords(e.target)}; q = (${e.target.map(formatExact).join(', ')}).`;
+    distance.textContent = `Distance to target: ${degrees.toFixed(1)}° (matched within ${formatExact(e.toleranceDeg)}°).`;
+    const isMatched = degrees <= e.toleranceDeg;
+    matched.textContent = isMatched ? 'Matched: this is the target rotation.' : '';
+    if (isMatched && !wasMatched) {
+      onMatch?.();
+      announce?.('Matched: this is the target rotation.');
+    }
+    wasMatched = isMatched;
+  };
+  const schedule = () => {
+    if (frame === 0) frame = requestAnimationFrame(refresh);
+  };
+  const unsubscribers = [store.listen(schedule), exercise.listen(schedule)];
+  refresh();
+  return () => {
+    unsubscribers.forEach((unsubscribe) => unsubscribe());
+    if (frame !== 0) cancelAnimationFrame(frame);
+    delete viewRoot.dataset['targetDistance'];
+    root.replaceChildren();
+  };
+}
+
+export interface ExerciseLinkParts {
+  readonly make: HTMLButtonElement;
+  readonly setStart: HTMLButtonElement;
+  readonly status: HTMLElement;
+  readonly fallback: HTMLInputElement;
+}
+
+/**
+ * "Make exercise link": copies a link to this page whose target is the current rotation, whose start is the identity
+ * (or the rotation "Set start" kept), in exercise mode, with the current settings.
+ */
+export function connectExerciseLink(parts: ExerciseLinkParts, store: RotationStore, conventions: ConventionsStore): () => void {
+  const controller = new AbortController();
+  let start: Quat = IDENTITY_QUAT;
+  parts.setStart.addEventListener(
+    'click',
+    () => {
+      start = store.get();
+      parts.status.textContent = `Exercises will start from this rotation: ${rotationInWords(start)}.`;
+    },
+    { signal: controller.signal },
+  );
+  parts.make.addEventListener(
+    'click',
+    () => {
+      const url = new URL(location.href);
+      url.search = '';
+      const c = conventions.get();
+      url.hash = formatLink(start, c, [['target-q', writeRotationText('quat', store.get(), c)], ['exercise', '']]);
+      void copyText(url.href, 'The exercise link', parts, 'Exercise link copied: it asks for this rotation, starting from the start rotation.');
+    },
+    { signal: controller.signal },
+  );
+  return () => controller.abort();
+}
