@@ -29,7 +29,8 @@ const show = createShowStore();
 const exercise = createExerciseStore();
 const extensions = [showLinkExtension(show), exerciseLinkExtension(exercise, conventions)];
 const notice = byId('link-notice');
-connectConventionsMemory(conventions, localStorageIfAllowed());
+// Only the full app remembers: an embedded view must not change the app's defaults on that site.
+if (!embed) connectConventionsMemory(conventions, localStorageIfAllowed());
 connectUrlState(rotation, conventions, { notice, extensions });
 // The link's rotation is the exercise's start: undo goes no further back.
 const history = createHistory(rotation);

@@ -86,6 +86,7 @@ export function parseLink(hash: string, otherKeys: ReadonlySet<string> = new Set
       else rotationPart = { key, value };
     } else if (Object.hasOwn(SETTING_KEYS, key)) {
       const setting = SETTING_KEYS[key]!;
+      if (setting.key in conventions) problems.push(`The link gives ${key}= twice: the last one is used.`);
       try {
         (conventions as Record<string, unknown>)[setting.key] = setting.parse(value);
       } catch (error) {

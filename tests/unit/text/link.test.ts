@@ -134,6 +134,12 @@ describe('what cannot be read is a problem, and the rest of the link still appli
     expect(link.problems).toEqual(['The link gives the rotation twice (#q= and euler=): the first is used.']);
   });
 
+  it('a setting given twice: the last is used, and it is said', () => {
+    const link = parseLink('#q=1,0,0,0&seq=XYZ&seq=ZYX');
+    expect(link.conventions).toEqual({ eulerSequence: 'ZYX' });
+    expect(link.problems).toEqual(['The link gives seq= twice: the last one is used.']);
+  });
+
   it.each<[string, RegExp]>([
     ['#foo=1', /"foo", which is not a setting/],
     ['#1,0,0,0', /"1,0,0,0", which is not a setting/],
