@@ -8,7 +8,8 @@
  * Nothing here may cover the cube: everything the scene draws of the cube lies within CUBE_REACH·R of the centre.
  */
 
-import { VIEW_HALF_EXTENT, WORLD_AXIS_LENGTH } from './cubeScene';
+import { quatToMatrix, type Quat } from '../math';
+import { coversCube, projectToView, VIEW_HALF_EXTENT, WORLD_AXIS_LENGTH } from './cubeScene';
 
 /**
  * How far from the centre the cube and its own axes can reach on screen, in units of R: the axes' tips (length 0.95
@@ -27,6 +28,13 @@ export interface AxisLabels {
   readonly elements: readonly HTMLElement[];
   /** Lays them out for a view of this size, CSS px. */
   layout(width: number, height: number): void;
+  /** Shows the legend's row for the cube's own axes, or hides it while they are not drawn. */
+  setBodyAxes(shown: boolean): void;
+}
+
+/** The letters' font size, CSS px, in a view of this size. */
+export function letterFontPx(width: number, height: number): number {
+  return Math.min(MAX_LETTER_PX, Math.max(MIN_LETTER_PX, (Math.min(width, height) / 2) * 0.06));
 }
 
 function span(className: string, text = ''): HTMLSpanElement {
@@ -60,11 +68,14 @@ export function createAxisLabels(): AxisLabels {
 
   return {
     elements: [x, y, z, legend],
+    setBodyAxes(shown) {
+      solid.hidden = !shown;
+    },
     layout(width, height) {
       const radius = Math.min(width, height) / 2;
       const cx = width / 2;
       const cy = height / 2;
-      const font = Math.min(MAX_LETTER_PX, Math.max(MIN_LETTER_PX, radius * 0.06));
+      const font = letterFontPx(width, height);
       const tip = (radius * WORLD_AXIS_LENGTH) / VIEW_HALF_EXTENT;
       // Letter boxes, roughly: a letter is about 0.6 em wide and 1.2 em tall (line box).
       const letterW = 0.6 * font;
@@ -94,4 +105,61 @@ export function createAxisLabels(): AxisLabels {
 
 function place(el: HTMLElement, left: number, top: number): void {
   el.style.transform = `translate(${Math.round(left)}px, ${Math.round(top)}px)`;
+}
+
+/** Where the cube's own letters sit: this far out along each of its axes (the arrow tips are at 0.95). */
+export const BODY_LETTER_REACH = 1.1;
+/** Darker than the axes' colours, for text on the light view (contrast ≥ 4.5 on white). */
+const BODY_LETTER_COLORS = ['#b3261e', '#1d7a2c', '#2450c0'] as const;
+
+export interface BodyAxisLabels {
+  readonly elements: readonly HTMLElement[];
+  /**
+   * Puts x′, y′, z′ beyond the tips of the cube's axes for a cube drawn at `rotation` in a view of this size (CSS px),
+   * each only where it covers no part of the cube (as the world letters never do); all hidden unless `shown`.
+   */
+  update(rotation: Quat, shown: boolean, width: number, height: number): void;
+}
+
+export function createBodyAxisLabels(): BodyAxisLabels {
+  const letters = ['x′', 'y′', 'z′'].map((text, i) => {
+    const el = span('view-axis-label view-body-label', text);
+    el.setAttribute('aria-hidden', 'true');
+    el.style.color = BODY_LETTER_COLORS[i]!;
+    // A light halo keeps the letter readable over a line or a ring.
+    el.style.textShadow = '0 0 2px #ffffff, 0 0 2px #ffffff, 0 0 1px #ffffff';
+    el.hidden = true;
+    return el;
+  });
+  /** What each letter shows now ('' hidden), so that an unchanged one is not touched. */
+  const shownAs = ['', '', ''];
+  return {
+    elements: letters,
+    update(rotation, shown, width, height) {
+      const font = letterFontPx(width, height);
+      const m = shown ? quatToMatrix(rotation) : undefined;
+      letters.forEach((el, i) => {
+        let style = '';
+        if (m) {
+          const tip = [m[i]! * BODY_LETTER_REACH, m[3 + i]! * BODY_LETTER_REACH, m[6 + i]! * BODY_LETTER_REACH] as const;
+          const [px, py] = projectToView(tip, width, height);
+          // The letter's box, roughly (a letter and a prime: about 1 em wide, 1.2 em tall), centred on the point.
+          const halfW = 0.5 * font;
+          const halfH = 0.6 * font;
+          const points = [[px, py], [px - halfW, py - halfH], [px + halfW, py - halfH], [px - halfW, py + halfH], [px + halfW, py + halfH]] as const;
+          const inView = points.every(([x, y]) => x >= 0 && y >= 0 && x <= width && y <= height);
+          if (inView && !points.some(([x, y]) => coversCube(rotation, x, y, width, height))) {
+            style = `${font}|${Math.round(px - halfW)}|${Math.round(py - halfH)}`;
+          }
+        }
+        if (style === shownAs[i]) return;
+        shownAs[i] = style;
+        el.hidden = style === '';
+        if (style === '') return;
+        const [size, left, top] = style.split('|');
+        el.style.fontSize = `${size}px`;
+        place(el, Number(left), Number(top));
+      });
+    },
+  };
 }

@@ -13,7 +13,7 @@ import type { RotationStore } from '../store';
 import type { MotionTurn } from '../ui/motion';
 import type { TeachingView, ViewOverlays } from '../ui/teaching';
 import { formatNumberList } from '../text/numbers';
-import { createAxisLabels } from './axisLabels';
+import { createAxisLabels, createBodyAxisLabels } from './axisLabels';
 import { rotationInWords } from './rotationWords';
 import { holdSharedRenderer } from './sharedRenderer';
 
@@ -50,12 +50,13 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   surface.setAttribute('aria-describedby', description.id);
 
   const labels = createAxisLabels();
+  const bodyLabels = createBodyAxisLabels();
   const circles = createArcballCircles();
   const message = document.createElement('p');
   message.className = 'view-message';
   message.textContent = NO_WEBGL_MESSAGE;
   message.hidden = true;
-  surface.append(...labels.elements, circles.element, message, description);
+  surface.append(...labels.elements, ...bodyLabels.elements, circles.element, message, description);
   container.append(surface);
 
   let cssWidth = 0;
@@ -90,6 +91,8 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
       message.hidden = !unavailable;
       surface.classList.toggle('view-no-webgl', unavailable);
     }
+    labels.setBodyAxes(overlays.bodyAxes);
+    bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight);
   };
   const invalidate = () => {
     if (frame === 0) frame = requestAnimationFrame(draw);
