@@ -135,10 +135,15 @@ export function* convertSeriesInSteps(series: RotationSeries, spec: OutputSpec, 
   const values = new Float64Array(n * width);
   const row = new Float64Array(width);
   const qs = series.quaternions;
+  const q = [0, 0, 0, 0] as [number, number, number, number];
   let gimbalLockRows = 0;
   for (let r = 0; r < n; r++) {
     if (r % rowsPerStep === 0 && r > 0) yield r;
-    if (convert([qs[4 * r]!, qs[4 * r + 1]!, qs[4 * r + 2]!, qs[4 * r + 3]!], row)) gimbalLockRows++;
+    q[0] = qs[4 * r]!;
+    q[1] = qs[4 * r + 1]!;
+    q[2] = qs[4 * r + 2]!;
+    q[3] = qs[4 * r + 3]!;
+    if (convert(q, row)) gimbalLockRows++;
     values.set(row, r * width);
   }
   return { values, width, gimbalLockRows };
@@ -187,6 +192,8 @@ export function* csvInSteps(
   const row = new Float64Array(width);
   const qs = series.quaternions;
   const n = series.rowCount;
+  // One array for every row's quaternion (the core keeps no reference to it).
+  const q = [0, 0, 0, 0] as [number, number, number, number];
   let gimbalLockRows = 0;
   for (let r = 0; r < n; r++) {
     if (r % rowsPerStep === 0 && r > 0) yield r;
@@ -196,7 +203,11 @@ export function* csvInSteps(
       chunk = new Uint8Array(CHUNK_BYTES);
       pos = 0;
     }
-    if (convert([qs[4 * r]!, qs[4 * r + 1]!, qs[4 * r + 2]!, qs[4 * r + 3]!], row)) gimbalLockRows++;
+    q[0] = qs[4 * r]!;
+    q[1] = qs[4 * r + 1]!;
+    q[2] = qs[4 * r + 2]!;
+    q[3] = qs[4 * r + 3]!;
+    if (convert(q, row)) gimbalLockRows++;
     if (time !== null) {
       pos = writeShortest(time[r]!, chunk, pos);
       chunk[pos++] = 44;

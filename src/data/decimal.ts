@@ -112,7 +112,7 @@ export const POWER_RANGE = { min: MIN_POWER, max: MAX_POWER } as const;
 // -------------------------------------------------------------------------------------------------------------------
 // Reading
 
-/** The bytes as a string (for the fallback; ASCII here, since readDecimal only falls back after checking the syntax). */
+/** The bytes as a string (for the fallback; ASCII here, since scanDecimal only falls back after checking the syntax). */
 function asciiText(bytes: Uint8Array, start: number, end: number): string {
   let text = '';
   for (let i = start; i < end; i++) text += String.fromCharCode(bytes[i]!);
@@ -123,15 +123,16 @@ function asciiText(bytes: Uint8Array, start: number, end: number): string {
 const READ_MARGIN = 1 + 2 ** -30;
 
 /**
- * The number in bytes[start, end) if they are a plain decimal, [+-]digits[.digits][(e|E)[+-]digits] with at least one
- * mantissa digit (src/text/numbers.ts's syntax, ASCII only), else NaN. Exactly Number() of that text: ±0, and ±Infinity
- * beyond the largest double (which the caller refuses).
+ * Reads the plain decimal at the start of bytes[start, end): [+-]digits[.digits][(e|E)[+-]digits], at least one
+ * mantissa digit (src/text/numbers.ts's syntax, ASCII only), as long as it goes (an 'e' not followed by digits is not
+ * taken). Writes its value, exactly Number() of that text (±0, ±Infinity beyond the largest double), to out[at] and
+ * returns the position after it; returns -1 if no such number starts there.
  *
  * value = D · 10^E with D the (up to 19) significant digits. D < 10^15 and |E| ≤ 22: one correctly rounded float64
  * operation (Clinger 1990). Otherwise D and 10^E as double-double, their product with relative error < 2⁻⁹⁸; its
  * rounding hi is the answer unless the exact value may lie within that error of a rounding boundary (READ_MARGIN).
  */
-export function readDecimal(bytes: Uint8Array, start: number, end: number): number {
+export function scanDecimal(bytes: Uint8Array, start: number, end: number, out: Float64Array, at: number): number {
   let i = start;
   let negative = false;
   const first = bytes[i];
@@ -141,75 +142,86 @@ export function readDecimal(bytes: Uint8Array, start: number, end: number): numb
   } else if (first === 43 /* + */) {
     i++;
   }
-  // D = a · 10^bDigits + b: a holds the first 9 significant digits, b the next 10.
-  let a = 0, b = 0, aDigits = 0, bDigits = 0, digits = 0, significant = 0, fractionDigits = 0;
-  let tooLong = false;
-  for (; i < end; i++) {
-    const d = bytes[i]! - 48;
-    if (d < 0 || d > 9) break;
-    digits++;
-    if (significant === 0 && d === 0) continue;
-    significant++;
-    if (aDigits < 9) {
-      a = a * 10 + d;
-      aDigits++;
-    } else if (bDigits < 10) {
-      b = b * 10 + d;
-      bDigits++;
-    } else {
-      tooLong = true;
-    }
+  // D = a · 10^(taken − 9) + b: a holds the first 9 significant digits, b the next 10; beyond 19, only counted.
+  let a = 0, b = 0, taken = 0, extra = 0, digit = 0;
+  const mantissaStart = i;
+  while (i < end && bytes[i] === 48) i++;
+  while (i < end && taken < 9 && (digit = bytes[i]! - 48) >= 0 && digit <= 9) {
+    a = a * 10 + digit;
+    taken++;
+    i++;
   }
+  while (i < end && taken < 19 && (digit = bytes[i]! - 48) >= 0 && digit <= 9) {
+    b = b * 10 + digit;
+    taken++;
+    i++;
+  }
+  while (i < end && (digit = bytes[i]! - 48) >= 0 && digit <= 9) {
+    extra++;
+    i++;
+  }
+  let mantissaDigits = i - mantissaStart;
+  let fractionDigits = 0;
   if (i < end && bytes[i] === 46 /* . */) {
     i++;
-    for (; i < end; i++) {
-      const d = bytes[i]! - 48;
-      if (d < 0 || d > 9) break;
-      digits++;
-      fractionDigits++;
-      if (significant === 0 && d === 0) continue;
-      significant++;
-      if (aDigits < 9) {
-        a = a * 10 + d;
-        aDigits++;
-      } else if (bDigits < 10) {
-        b = b * 10 + d;
-        bDigits++;
-      } else {
-        tooLong = true;
-      }
-    }
-  }
-  if (digits === 0) return NaN;
-  let exponent = 0;
-  if (i < end && (bytes[i]! | 32) === 101 /* e */) {
-    i++;
-    let exponentNegative = false;
-    if (i < end && (bytes[i] === 45 || bytes[i] === 43)) {
-      exponentNegative = bytes[i] === 45;
+    const fractionStart = i;
+    if (taken === 0) while (i < end && bytes[i] === 48) i++;
+    while (i < end && taken < 9 && (digit = bytes[i]! - 48) >= 0 && digit <= 9) {
+      a = a * 10 + digit;
+      taken++;
       i++;
     }
-    let exponentDigits = 0;
-    for (; i < end; i++) {
-      const d = bytes[i]! - 48;
-      if (d < 0 || d > 9) break;
-      exponentDigits++;
-      if (exponent < 1e6) exponent = exponent * 10 + d;
+    while (i < end && taken < 19 && (digit = bytes[i]! - 48) >= 0 && digit <= 9) {
+      b = b * 10 + digit;
+      taken++;
+      i++;
     }
-    if (exponentDigits === 0) return NaN;
-    if (exponentNegative) exponent = -exponent;
+    const takenEnd = i;
+    while (i < end && (digit = bytes[i]! - 48) >= 0 && digit <= 9) i++;
+    // Fraction digits beyond the 19 taken are dropped (the value goes to the fallback anyway).
+    fractionDigits = takenEnd - fractionStart;
+    extra += i - takenEnd;
+    mantissaDigits += i - fractionStart;
   }
-  if (i !== end) return NaN;
-  if (significant === 0) return negative ? -0 : 0;
-  if (tooLong || !LITTLE_ENDIAN) return Number(asciiText(bytes, start, end));
-
+  if (mantissaDigits === 0) return -1;
+  let exponent = 0;
+  if (i < end && (bytes[i]! | 32) === 101 /* e */) {
+    let j = i + 1;
+    let exponentNegative = false;
+    if (j < end && (bytes[j] === 45 || bytes[j] === 43)) {
+      exponentNegative = bytes[j] === 45;
+      j++;
+    }
+    const exponentStart = j;
+    while (j < end && (digit = bytes[j]! - 48) >= 0 && digit <= 9) {
+      if (exponent < 1e6) exponent = exponent * 10 + digit;
+      j++;
+    }
+    if (j > exponentStart) {
+      i = j;
+      if (exponentNegative) exponent = -exponent;
+    }
+  }
+  if (taken === 0) {
+    out[at] = negative ? -0 : 0;
+    return i;
+  }
+  if (extra > 0 || !LITTLE_ENDIAN) {
+    out[at] = Number(asciiText(bytes, start, i));
+    return i;
+  }
+  const bDigits = taken > 9 ? taken - 9 : 0;
   const e10 = exponent - fractionDigits;
   if (bDigits <= 6 && e10 >= -22 && e10 <= 22) {
     const d = bDigits === 0 ? a : a * POW10[bDigits]! + b; // < 10^15: exact
     const value = e10 >= 0 ? d * POW10[e10]! : d / POW10[-e10]!;
-    return negative ? -value : value;
+    out[at] = negative ? -value : value;
+    return i;
   }
-  if (e10 < -280 || e10 > 260) return Number(asciiText(bytes, start, end));
+  if (e10 < -280 || e10 > 260) {
+    out[at] = Number(asciiText(bytes, start, i));
+    return i;
+  }
 
   // D as double-double: a·10^bDigits exactly (Dekker's product), plus b (Knuth's two-sum).
   let dHi: number, dLo: number;
@@ -241,8 +253,22 @@ export function readDecimal(bytes: Uint8Array, start: number, end: number): numb
   const pErr = xHi * yHi - p + xHi * yLo + xLo * yHi + xLo * yLo + (dHi * POWER_LO[k]! + dLo * pHi);
   const hi = p + pErr;
   const lo = pErr - (hi - p);
-  if (hi + lo * READ_MARGIN !== hi || !(hi > 1e-280 && hi < 1e280)) return Number(asciiText(bytes, start, end));
-  return negative ? -hi : hi;
+  if (hi + lo * READ_MARGIN !== hi || !(hi > 1e-280 && hi < 1e280)) {
+    out[at] = Number(asciiText(bytes, start, i));
+    return i;
+  }
+  out[at] = negative ? -hi : hi;
+  return i;
+}
+
+const oneValue = new Float64Array(1);
+
+/**
+ * The number in bytes[start, end) if all of them are one plain decimal (see scanDecimal), else NaN: exactly Number()
+ * of that text.
+ */
+export function readDecimal(bytes: Uint8Array, start: number, end: number): number {
+  return scanDecimal(bytes, start, end, oneValue, 0) === end ? oneValue[0]! : NaN;
 }
 
 // -------------------------------------------------------------------------------------------------------------------
@@ -257,8 +283,6 @@ for (let i = 0; i < 100; i++) {
   DIGIT_PAIRS[2 * i] = 48 + Math.floor(i / 10);
   DIGIT_PAIRS[2 * i + 1] = 48 + (i % 10);
 }
-/** Scratch: the 17 significant digits (ASCII) of the number being written. */
-const digitsScratch = new Uint8Array(20);
 
 /** Margin, in units of the 17th significant digit, below which a decision falls back to String(x). */
 const WRITE_MARGIN = 1e-6;
@@ -269,17 +293,21 @@ function writeAscii(text: string, out: Uint8Array, pos: number): number {
   return pos;
 }
 
-/** The 8 decimal digits of the integer v in [0, 10^8), as ASCII, into d[at … at + 8). */
+/**
+ * The 8 decimal digits of the integer v in [0, 10^8), as ASCII, into d[at … at + 8). Quotients by multiplying with
+ * the reciprocal: v·10⁻⁴ is off by < 3e-12 and its fraction is a multiple of 10⁻⁴, so adding 1e-9 before truncating
+ * gives the exact quotient (likewise for 100, with 1e-6); a division would cost several times more.
+ */
 function put8(v: number, d: Uint8Array, at: number): void {
-  const q = (v / 10000) | 0;
+  const q = (v * 1e-4 + 1e-9) | 0;
   const r = v - q * 10000;
-  let hi = (q / 100) | 0;
+  let hi = (q * 0.01 + 1e-6) | 0;
   let lo = q - hi * 100;
   d[at] = DIGIT_PAIRS[2 * hi]!;
   d[at + 1] = DIGIT_PAIRS[2 * hi + 1]!;
   d[at + 2] = DIGIT_PAIRS[2 * lo]!;
   d[at + 3] = DIGIT_PAIRS[2 * lo + 1]!;
-  hi = (r / 100) | 0;
+  hi = (r * 0.01 + 1e-6) | 0;
   lo = r - hi * 100;
   d[at + 4] = DIGIT_PAIRS[2 * hi]!;
   d[at + 5] = DIGIT_PAIRS[2 * hi + 1]!;
@@ -289,7 +317,7 @@ function put8(v: number, d: Uint8Array, at: number): void {
 
 /**
  * Writes formatExact(x) (String(x), with −0 as "0") as ASCII at out[pos …] and returns the position after it.
- * Precondition: x finite, and MAX_SHORTEST_LENGTH bytes of room.
+ * Precondition: x finite, and MAX_SHORTEST_LENGTH bytes of room (all of which it may use as scratch).
  *
  * Steele & White / Grisu's question, answered in double-double: X = x·10^s in [10^16, 10^17) (to < 2⁻⁹⁸ relative),
  * u = ½ulp(x)·10^s the half-width of the interval of decimals that read back as x. The shortest decimal is the
@@ -308,17 +336,20 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
     out[pos++] = 45;
     x = -x;
   }
-  const d = digitsScratch;
   if (x < 9007199254740992 && Math.floor(x) === x) {
-    // An integer below 2^53: its digits, as String() writes it.
-    let n = x, length = 0;
-    while (n > 0) {
-      const q = Math.floor(n / 10);
-      d[length++] = 48 + (n - q * 10);
-      n = q;
+    // An integer below 2^53: its digits, as String() writes it; written backwards, then turned around.
+    let v = x, end = pos;
+    while (v > 0) {
+      const q = Math.floor(v / 10);
+      out[end++] = 48 + (v - q * 10);
+      v = q;
     }
-    for (let i = length - 1; i >= 0; i--) out[pos++] = d[i]!;
-    return pos;
+    for (let i = pos, k = end - 1; i < k; i++, k--) {
+      const t = out[i]!;
+      out[i] = out[k]!;
+      out[k] = t;
+    }
+    return end;
   }
   if (!(x >= 1e-280 && x < 1e280) || !LITTLE_ENDIAN) return writeAscii(String(original), out, start);
   bitsF64[0] = x;
@@ -329,6 +360,8 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
 
   // X = x · 10^(16 − k), k = floor(log10 x), adjusted until X ∈ [10^16, 10^17).
   let k = Math.floor((biasedExponent - 1023) * LOG10_2);
+  // The estimate from the binary exponent can be one too small; one comparison saves a second product.
+  if (x >= POWER_HI[k + 1 - MIN_POWER]!) k++;
   const c = SPLITTER * x;
   const xHi = c - (c - x), xLo = x - xHi;
   let bigHi: number, bigLo: number, pHi: number;
@@ -347,6 +380,7 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
   // Just below 10^16 (x next to a power of ten): the integer part would have 16 digits.
   if (bigHi === 1e16 && bigLo < 0) return writeAscii(String(original), out, start);
   const u = halfUlp * pHi;
+  const uBelow = u - WRITE_MARGIN, uAbove = u + WRITE_MARGIN;
 
   // X = high · 10^8 + low + fraction: high has 9 digits, low 8, fraction ∈ [0, 1).
   const loFloor = Math.floor(bigLo);
@@ -362,30 +396,45 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
   }
   const high = highD | 0, low = lowD | 0;
 
-  // The largest j such that a multiple of 10^j lies within u of X. dBelow, dAbove: X's distances to the multiples
-  // of 10^j below and above it (Infinity where more than 10^8).
-  let j = 0, bestBelow = fraction, bestAbove = 1 - fraction, bestRemainder = 0;
-  let m = 1;
+  // Where the digits go: JavaScript writes 0.d₁d₂… · 10^n (Number::toString) as d₁…dₙ.dₙ₊₁… for 0 < n ≤ 21,
+  // 0.00…d₁d₂… for −6 < n ≤ 0, and d₁.d₂…e±(n−1) otherwise. The 17 digits are written once, at `at`: one place to
+  // the right of where the first goes (it, or the integer part, moves left to make room for the point), or after
+  // "0.00…".
+  const n = k + 1;
+  const plain = 0 < n && n <= 21;
+  const small = -6 < n && n <= 0;
+  const at = small ? pos + 2 - n : pos + 1;
+  const d0 = (high * 1e-8 + 1e-9) | 0;
+  out[at] = 48 + d0;
+  put8(high - d0 * 1e8, out, at + 1);
+  put8(low, out, at + 9);
+
+  // The largest j such that a multiple of 10^j lies within u of X, from the digits: below, X's distance to the
+  // multiple of 10^j under it (its last j digits and the fraction); above, to the one over it (Infinity if > 10^8).
+  let j = 0, bestBelow = fraction, bestAbove = 1 - fraction;
+  let tail = 0; // the last jj digits, for jj ≤ 8
+  let scale = 1; // 10^jj
+  let zeros = true, nines = true; // digits 17 − jj … 8 of high, for jj > 8
   for (let jj = 1; jj <= 16; jj++) {
-    let dBelow: number, dAbove: number, remainder: number;
+    const digit = out[at + 17 - jj]! - 48;
+    let below: number, above: number;
     if (jj <= 8) {
-      m *= 10;
-      remainder = low % m;
-      dBelow = remainder + fraction;
-      dAbove = m - dBelow;
+      tail += digit * scale;
+      scale *= 10;
+      below = tail + fraction;
+      above = scale - below;
     } else {
-      m = jj === 9 ? 10 : m * 10;
-      remainder = high % m;
-      dBelow = remainder === 0 ? low + fraction : Infinity;
-      dAbove = remainder === m - 1 ? 1e8 - low - fraction : Infinity;
+      zeros = zeros && digit === 0;
+      nines = nines && digit === 9;
+      below = zeros ? low + fraction : Infinity;
+      above = nines ? 1e8 - low - fraction : Infinity;
     }
-    const nearest = dBelow < dAbove ? dBelow : dAbove;
-    if (nearest < u - WRITE_MARGIN) {
+    const nearest = below < above ? below : above;
+    if (nearest < uBelow) {
       j = jj;
-      bestBelow = dBelow;
-      bestAbove = dAbove;
-      bestRemainder = remainder;
-    } else if (nearest > u + WRITE_MARGIN) {
+      bestBelow = below;
+      bestAbove = above;
+    } else if (nearest > uAbove) {
       break;
     } else {
       return writeAscii(String(original), out, start);
@@ -393,50 +442,41 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
   }
   // Two multiples equally near: String() takes the even one; leave that to it.
   if (Math.abs(bestBelow - bestAbove) <= WRITE_MARGIN) return writeAscii(String(original), out, start);
-  const below = bestBelow < bestAbove;
-  let high2 = high, low2: number;
-  if (j <= 8) {
-    low2 = below ? low - bestRemainder : low - bestRemainder + POW10[j]!;
-    if (low2 >= 1e8) {
-      low2 -= 1e8;
-      high2++;
-    }
-  } else {
-    low2 = 0;
-    high2 = below ? high - bestRemainder : high - bestRemainder + POW10[j - 8]!;
-  }
 
-  // The digits d[0 … count), value = 0.d₁d₂… · 10^n (JavaScript's Number::toString notation).
-  let n = k + 1, count: number;
-  if (high2 === 1e9) {
-    d[0] = 49;
-    count = 1;
-    n = k + 2;
-  } else {
-    const top = (high2 / 1e8) | 0;
-    d[0] = 48 + top;
-    put8(high2 - top * 1e8, d, 1);
-    put8(low2, d, 9);
-    count = 17;
-    while (d[count - 1] === 48) count--;
+  // Round to the nearer multiple of 10^j: drop the last j digits, adding 1 to the digit before them if above.
+  let count = 17 - j;
+  if (bestAbove < bestBelow) {
+    let i = at + count - 1;
+    while (i >= at && out[i] === 57) out[i--] = 48;
+    // 99…9 + 1 = 10^17 (x just below a power of ten) would move every digit: rare, String() does it.
+    if (i < at) return writeAscii(String(original), out, start);
+    out[i]!++;
   }
-  if (count <= n && n <= 21) {
-    for (let i = 0; i < count; i++) out[pos++] = d[i]!;
-    for (let i = count; i < n; i++) out[pos++] = 48;
-  } else if (0 < n && n <= 21) {
-    for (let i = 0; i < n; i++) out[pos++] = d[i]!;
-    out[pos++] = 46;
-    for (let i = n; i < count; i++) out[pos++] = d[i]!;
-  } else if (-6 < n && n <= 0) {
-    out[pos++] = 48;
-    out[pos++] = 46;
-    for (let i = 0; i < -n; i++) out[pos++] = 48;
-    for (let i = 0; i < count; i++) out[pos++] = d[i]!;
-  } else {
-    out[pos++] = d[0]!;
+  while (count > 1 && out[at + count - 1] === 48) count--;
+
+  if (plain) {
+    const integerDigits = count < n ? count : n;
+    for (let i = 0; i < integerDigits; i++) out[pos + i] = out[at + i]!;
+    if (count <= n) {
+      for (let i = count; i < n; i++) out[pos + i] = 48;
+      return pos + n;
+    }
+    out[pos + n] = 46;
+    return pos + count + 1;
+  }
+  if (small) {
+    out[pos] = 48;
+    out[pos + 1] = 46;
+    for (let i = 0; i < -n; i++) out[pos + 2 + i] = 48;
+    return at + count;
+  }
+  {
+    out[pos] = out[at]!;
     if (count > 1) {
-      out[pos++] = 46;
-      for (let i = 1; i < count; i++) out[pos++] = d[i]!;
+      out[pos + 1] = 46;
+      pos = at + count;
+    } else {
+      pos++;
     }
     out[pos++] = 101;
     let e = n - 1;

@@ -47,16 +47,24 @@ export function* plotDataInSteps(series: RotationSeries, options: PlotOptions, r
   const qs = series.quaternions;
   let gimbalLockRows = 0;
   let speedUndefinedRows = 0;
+  // Two arrays, this row's and the previous row's quaternion, swapped each row (the core keeps no reference).
+  let q = [0, 0, 0, 0] as [number, number, number, number];
+  let previous = [0, 0, 0, 0] as [number, number, number, number];
   for (let r = 0; r < n; r++) {
     if (r % rowsPerStep === 0 && r > 0) yield r;
-    const q = [qs[4 * r]!, qs[4 * r + 1]!, qs[4 * r + 2]!, qs[4 * r + 3]!] as const;
+    const swap = previous;
+    previous = q;
+    q = swap;
+    q[0] = qs[4 * r]!;
+    q[1] = qs[4 * r + 1]!;
+    q[2] = qs[4 * r + 2]!;
+    q[3] = qs[4 * r + 3]!;
     signs(q, q4);
     for (let i = 0; i < 4; i++) quaternion[i]![r] = q4[i]!;
     if (angles(q, a3)) gimbalLockRows++;
     for (let i = 0; i < 3; i++) euler[i]![r] = a3[i]!;
     if (r > 0) {
       const dt = x[r]! - x[r - 1]!;
-      const previous = [qs[4 * r - 4]!, qs[4 * r - 3]!, qs[4 * r - 2]!, qs[4 * r - 1]!] as const;
       if (dt > 0) {
         speed[r] = fromRadians(quatAngleBetween(previous, q), options.units) / dt;
       } else {

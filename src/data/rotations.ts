@@ -55,36 +55,68 @@ export interface ReadRotations {
   readonly summary: ReadSummary;
 }
 
-/** The unit quaternion of one row's numbers (in the spec's own order), by the core. Throws the core's RangeError. */
+/**
+ * The unit quaternion of one row's numbers (in the spec's own order), by the core. Throws the core's RangeError.
+ * The result may be the reader's own scratch array (the core's functions keep no reference to their arguments),
+ * valid until its next call: copy it out.
+ */
 export type RowReader = (values: Float64Array, base: number) => Quat;
 
-/** Reads one row of a table laid out by `spec`. For tests and ./convert.ts's round trips. */
+/** Reads one row of a table laid out by `spec`. */
 export function rowReader(spec: ColumnSpec): RowReader {
   const [c0 = 0, c1 = 0, c2 = 0, c3 = 0] = spec.columns;
   const units = spec.units;
+  // One array per reader, refilled each row: a million rows would otherwise be a million arrays for the collector.
+  const four = [0, 0, 0, 0] as [number, number, number, number];
+  const three = [0, 0, 0] as [number, number, number];
   switch (spec.form) {
     case 'quat-wxyz':
-      return (v, b) => quatNormalize([v[b + c0]!, v[b + c1]!, v[b + c2]!, v[b + c3]!]);
+      return (v, b) => {
+        four[0] = v[b + c0]!;
+        four[1] = v[b + c1]!;
+        four[2] = v[b + c2]!;
+        four[3] = v[b + c3]!;
+        return quatNormalize(four);
+      };
     case 'quat-xyzw':
       // columns are x, y, z, w
-      return (v, b) => quatNormalize([v[b + c3]!, v[b + c0]!, v[b + c1]!, v[b + c2]!]);
+      return (v, b) => {
+        four[0] = v[b + c3]!;
+        four[1] = v[b + c0]!;
+        four[2] = v[b + c1]!;
+        four[3] = v[b + c2]!;
+        return quatNormalize(four);
+      };
     case 'euler': {
       const sequence = spec.sequence;
-      return (v, b) =>
-        quatCanonical(
-          eulerSequenceToQuat([toRadians(v[b + c0]!, units), toRadians(v[b + c1]!, units), toRadians(v[b + c2]!, units)], sequence),
-        );
+      return (v, b) => {
+        three[0] = toRadians(v[b + c0]!, units);
+        three[1] = toRadians(v[b + c1]!, units);
+        three[2] = toRadians(v[b + c2]!, units);
+        return quatCanonical(eulerSequenceToQuat(three, sequence));
+      };
     }
     case 'axisAngle':
-      return (v, b) => quatCanonical(axisAngleToQuat([v[b + c0]!, v[b + c1]!, v[b + c2]!], toRadians(v[b + c3]!, units)));
+      return (v, b) => {
+        three[0] = v[b + c0]!;
+        three[1] = v[b + c1]!;
+        three[2] = v[b + c2]!;
+        return quatCanonical(axisAngleToQuat(three, toRadians(v[b + c3]!, units)));
+      };
     case 'rotvec':
-      return (v, b) => quatCanonical(rotationVectorToQuat([v[b + c0]!, v[b + c1]!, v[b + c2]!]));
+      return (v, b) => {
+        three[0] = v[b + c0]!;
+        three[1] = v[b + c1]!;
+        three[2] = v[b + c2]!;
+        return quatCanonical(rotationVectorToQuat(three));
+      };
     case 'matrix': {
       const cs = spec.columns;
       const passive = spec.matrixMeaning === 'passive';
+      const nine = [0, 0, 0, 0, 0, 0, 0, 0, 0] as unknown as Mat3 & number[];
       return (v, b) => {
-        const m = cs.map((c) => v[b + c]!) as unknown as Mat3;
-        const q = matrixToQuat(m);
+        for (let i = 0; i < 9; i++) nine[i] = v[b + cs[i]!]!;
+        const q = matrixToQuat(nine);
         // The file holds Rᵀ: q(Rᵀ) = q(R)*, and the message of a refusal names the file's own rows and columns.
         return passive ? quatCanonical([q[0], -q[1], -q[2], -q[3]]) : q;
       };
@@ -124,6 +156,7 @@ export function* readRotationsInSteps(
   let timeDecreases = 0;
   let kept = 0;
   const [c0 = 0, c1 = 0, c2 = 0, c3 = 0] = spec.columns;
+  const raw = [0, 0, 0, 0] as [number, number, number, number];
 
   for (let r = 0; r < n && stoppedAt === null; r++) {
     if (r % rowsPerStep === 0 && r > 0) yield r;
@@ -140,8 +173,11 @@ export function* readRotationsInSteps(
       continue;
     }
     if (quaternionForm) {
-      const norm = quatNorm([values[base + c0]!, values[base + c1]!, values[base + c2]!, values[base + c3]!]);
-      if (!(Math.abs(norm - 1) <= UNIT_TOLERANCE)) nonUnitCount++;
+      raw[0] = values[base + c0]!;
+      raw[1] = values[base + c1]!;
+      raw[2] = values[base + c2]!;
+      raw[3] = values[base + c3]!;
+      if (!(Math.abs(quatNorm(raw) - 1) <= UNIT_TOLERANCE)) nonUnitCount++;
     }
     const o = 4 * kept;
     quaternions[o] = q[0];

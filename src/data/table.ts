@@ -5,7 +5,7 @@
  */
 
 import { parseNumber } from '../text/numbers';
-import { readDecimal } from './decimal';
+import { scanDecimal } from './decimal';
 import { splitFields, type TableLayout } from './layout';
 
 /** What to do at a row that cannot be read: leave it out and go on, or stop reading there. */
@@ -155,41 +155,58 @@ export function createTableReader(layout: TableLayout, options: TableReaderOptio
         if (ch === SPACE || ch === CR || (ch === TAB && !tabs)) p++;
         else break;
       }
-      const fieldStart = p;
-      let quoted = false;
-      if (p < end && b[p] === QUOTE) {
-        quoted = true;
-        p++;
-        while (p < end) {
-          if (b[p] === QUOTE) {
-            if (b[p + 1] === QUOTE) p += 2;
-            else {
-              p++;
-              break;
+      // The fast path: a plain decimal, read in place, then blanks and the end of the field.
+      let done = false;
+      if (c < columnCount && fieldError === '') {
+        const after = scanDecimal(b, p, end, values, base + c);
+        if (after > 0) {
+          let q = after;
+          while (q < end) {
+            const ch = b[q];
+            if (ch === SPACE || ch === CR || (ch === TAB && !tabs)) q++;
+            else break;
+          }
+          if (q === end || b[q] === separator || b[q] === HASH || (spaces && q > after)) {
+            const v = values[base + c]!;
+            if (v - v === 0) {
+              p = q;
+              done = true;
             }
-          } else {
-            p++;
           }
         }
       }
-      while (p < end) {
-        const ch = b[p];
-        if (ch === separator || ch === HASH || (spaces && (ch === SPACE || ch === TAB || ch === CR))) break;
-        p++;
-      }
-      let fieldEnd = p;
-      while (fieldEnd > fieldStart) {
-        const ch = b[fieldEnd - 1];
-        if (ch === SPACE || ch === CR || (ch === TAB && !tabs)) fieldEnd--;
-        else break;
-      }
-      if (c < columnCount && fieldError === '') {
-        if (fieldEnd === fieldStart) {
-          fieldError = `${columnLabel(c)} is empty.`;
-        } else {
-          let v = quoted ? NaN : readDecimal(b, fieldStart, fieldEnd);
-          if (v - v !== 0) v = slowField(b, fieldStart, fieldEnd, c);
-          values[base + c] = v;
+      if (!done) {
+        const fieldStart = p;
+        let quoted = false;
+        if (p < end && b[p] === QUOTE) {
+          quoted = true;
+          p++;
+          while (p < end) {
+            if (b[p] === QUOTE) {
+              if (b[p + 1] === QUOTE) p += 2;
+              else {
+                p++;
+                break;
+              }
+            } else {
+              p++;
+            }
+          }
+        }
+        while (p < end) {
+          const ch = b[p];
+          if (ch === separator || ch === HASH || (spaces && (ch === SPACE || ch === TAB || ch === CR))) break;
+          p++;
+        }
+        let fieldEnd = p;
+        while (fieldEnd > fieldStart) {
+          const ch = b[fieldEnd - 1];
+          if (ch === SPACE || ch === CR || (ch === TAB && !tabs)) fieldEnd--;
+          else break;
+        }
+        if (c < columnCount && fieldError === '') {
+          if (fieldEnd === fieldStart && !quoted) fieldError = `${columnLabel(c)} is empty.`;
+          else values[base + c] = slowField(b, fieldStart, fieldEnd, c);
         }
       }
       c++;

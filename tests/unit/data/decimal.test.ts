@@ -161,11 +161,11 @@ describe('writeShortest', () => {
     expect(write(-1.2345678901234567e-6)).toHaveLength(MAX_SHORTEST_LENGTH);
   });
 
-  it('writes at pos and returns the position after the number', () => {
+  it('writes at pos and returns the position after the number (what is before pos is left alone)', () => {
     const out = new Uint8Array(40).fill(35);
     const end = writeShortest(-0.5, out, 3);
     expect(end).toBe(7);
-    expect(decoder.decode(out.subarray(0, 9))).toBe('###-0.5##');
+    expect(decoder.decode(out.subarray(0, end))).toBe('###-0.5');
   });
 
   it('is formatExact for any double', () => {
