@@ -68,16 +68,21 @@ export function connectTurnForm(
     }
   }
   const invert = element('button', { type: 'button', class: 'secondary' }, 'Invert');
+  // A group, not a form landmark (a <form> may not take role="group"): the five rotation forms stay the forms.
   const form = element(
     'form',
-    { class: 'rep rep-turn', role: 'group', 'aria-label': 'Turn by', novalidate: '' },
-    element('h2', {}, 'Turn by'),
-    element('p', { class: 'convention' }, TURN_EXPLANATION),
-    element('div', { class: 'settings' }, element('label', { class: 'setting' }, element('span', { class: 'setting-legend' }, 'Axis'), axisSelect), frameChoice),
-    element('div', { class: 'fields fields-turn' }, ...typed.map((t) => t.row), angle.row),
-    element('div', { class: 'form-actions' }, element('button', { type: 'submit' }, 'Turn'), invert),
-    quick,
-    alert,
+    { class: 'rep rep-turn', novalidate: '' },
+    element(
+      'div',
+      { role: 'group', 'aria-label': 'Turn by' },
+      element('h2', {}, 'Turn by'),
+      element('p', { class: 'convention' }, TURN_EXPLANATION),
+      element('div', { class: 'settings' }, element('label', { class: 'setting' }, element('span', { class: 'setting-legend' }, 'Axis'), axisSelect), frameChoice),
+      element('div', { class: 'fields fields-turn' }, ...typed.map((t) => t.row), angle.row),
+      element('div', { class: 'form-actions' }, element('button', { type: 'submit' }, 'Turn'), invert),
+      quick,
+      alert,
+    ),
   );
   root.replaceChildren(form);
 
