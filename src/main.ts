@@ -58,6 +58,11 @@ mountArcball(
   },
 );
 if (embed) {
+  // A course page's frames are one page to a screen reader (and to axe): its landmarks are listed together. The cube's
+  // main takes its iframe's title where the page lets it read it (same origin), and is the frame's only landmark.
+  const frameTitle = window.frameElement?.getAttribute('title');
+  if (frameTitle) byId('page').setAttribute('aria-label', frameTitle);
+  byId('view-pane').removeAttribute('aria-label');
   const fullView = byId<HTMLAnchorElement>('full-view');
   fullView.hidden = false;
   connectFullViewLink(fullView, rotation, conventions);
