@@ -13,37 +13,40 @@ declare global {
   }
 }
 
-test.beforeEach(async ({ page }) => {
-  await page.addInitScript(() => {
-    const request = window.requestAnimationFrame.bind(window);
-    const cancel = window.cancelAnimationFrame.bind(window);
-    const pending = new Set<number>();
-    const frames = {
-      get pending() {
-        return pending.size;
-      },
-      ran: 0,
-      // Two frames of the page's own clock, not counted: long enough for a loop to have asked for its next frame.
-      waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
-    };
-    window.__frames = frames;
-    // Frames, not callbacks: the view and the panel may each have one in the same frame (same timestamp).
-    let lastTime = -1;
-    window.requestAnimationFrame = (callback) => {
-      const id = request((time) => {
-        pending.delete(id);
-        if (time !== lastTime) frames.ran++;
-        lastTime = time;
-        callback(time);
-      });
-      pending.add(id);
-      return id;
-    };
-    window.cancelAnimationFrame = (id) => {
+/** Counts frames: wraps requestAnimationFrame (whichever is in place: the browser's, or the fake one of page.clock). */
+function countFrames(): void {
+  const request = window.requestAnimationFrame.bind(window);
+  const cancel = window.cancelAnimationFrame.bind(window);
+  const pending = new Set<number>();
+  const frames = {
+    get pending() {
+      return pending.size;
+    },
+    ran: 0,
+    // Two frames of the page's own clock, not counted: long enough for a loop to have asked for its next frame.
+    waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
+  };
+  window.__frames = frames;
+  // Frames, not callbacks: the view and the panel may each have one in the same frame (same timestamp).
+  let lastTime = -1;
+  window.requestAnimationFrame = (callback) => {
+    const id = request((time) => {
       pending.delete(id);
-      cancel(id);
-    };
-  });
+      if (time !== lastTime) frames.ran++;
+      lastTime = time;
+      callback(time);
+    });
+    pending.add(id);
+    return id;
+  };
+  window.cancelAnimationFrame = (id) => {
+    pending.delete(id);
+    cancel(id);
+  };
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(countFrames);
 });
 
 const frames = (page: import('@playwright/test').Page) =>
@@ -88,5 +91,55 @@ test.describe('drawing on demand', () => {
     await expect.poll(async () => (await frames(page)).pending).toBe(0);
     await page.evaluate(() => window.__frames.waitTwoFrames());
     expect(await frames(page)).toEqual({ pending: 0, ran: before.ran + 1 });
+  });
+});
+
+test.describe('drawing on demand after the teaching tools (issue 10)', () => {
+  // On Playwright's clock, paused: frames run only in runFor.
+  const settle = async (page: import('@playwright/test').Page) => {
+    await page.clock.runFor(2_000); // past Play (1.5 s), a step (1 s), the URL update (250 ms), a key burst (500 ms)
+    await expect.poll(async () => (await frames(page)).pending).toBe(0);
+    return frames(page);
+  };
+  const expectIdle = async (page: import('@playwright/test').Page, after: string) => {
+    const before = await settle(page);
+    await page.clock.runFor(3_000);
+    expect(await frames(page), `frames drawn while idle after ${after}`).toEqual(before);
+    return before.ran;
+  };
+
+  test('after Play, Euler steps, a Turn, an Undo and a target match, an idle page draws no frame', async ({ page }) => {
+    await page.clock.install({ time: 0 });
+    await page.clock.pauseAt(1_000);
+    // Init scripts run in the order they were added: count again, on top of the clock's requestAnimationFrame.
+    await page.addInitScript(countFrames);
+    await page.goto('./#euler=0,0,45&target-euler=0,0,90');
+    await expect(cubeView(page)).toHaveAttribute('data-quaternion', /^0\.92/);
+    let ran = await expectIdle(page, 'loading');
+    const button = (name: string) => page.getByRole('button', { name, exact: true });
+    const steps: [string, () => Promise<void>][] = [
+      ['Play', () => button('Play').click()],
+      ['Euler steps and Play steps', async () => {
+        await button('Euler steps').click();
+        await button('Play steps').click();
+        await page.clock.runFor(3_000);
+      }],
+      ['Close steps', () => button('Close steps').click()],
+      ['a Turn (+90° about z)', () => page.getByRole('button', { name: 'Plus 90° about z', exact: true }).click()],
+      ['an Undo', () => button('Undo').click()],
+      ['a Turn onto the target (45° about z)', async () => {
+        await page.locator('select[name="turn.axis"]').selectOption('z');
+        await page.locator('input[name="turn.angle"]').fill('45');
+        await button('Turn').click();
+        await page.clock.runFor(100);
+        await expect(page.getByRole('status').filter({ hasText: /^Matched/ })).toBeVisible();
+      }],
+    ];
+    for (const [what, act] of steps) {
+      await act();
+      const now = await expectIdle(page, what);
+      expect(now, `${what} drew`).toBeGreaterThan(ran);
+      ran = now;
+    }
   });
 });
