@@ -110,6 +110,25 @@ export function colourIn(p: Picture, x: number, y: number, spread = 2): Rgba {
   return { r: sum[0]! / n, g: sum[1]! / n, b: sum[2]! / n, a: sum[3]! / n };
 }
 
+/**
+ * Where a world point shows, in arcball coordinates (x right, y up, in units of R from the centre), by hand: the
+ * camera is 6 units from the cube's centre on +z, and ±1.6 units at the cube's depth span the view's smaller side.
+ */
+export function projectToR(p: readonly [number, number, number]): [number, number] {
+  const s = 6 / (6 - p[2]) / 1.6;
+  return [p[0] * s, p[1] * s];
+}
+
+/** colourIn at points around the circle of `radius` (units of R) about the centre, one per degree: [degrees, colour]. */
+export function coloursAround(p: Picture, radius: number, spread = 1): [number, Rgba][] {
+  const out: [number, Rgba][] = [];
+  for (let deg = 0; deg < 360; deg++) {
+    const t = (deg * Math.PI) / 180;
+    out.push([deg, colourIn(p, radius * Math.cos(t), radius * Math.sin(t), spread)]);
+  }
+  return out;
+}
+
 /** The fraction of the view's pixels that are drawn on (a colour or darker than the background wash). */
 export async function drawnFraction(view: Locator): Promise<number> {
   const p = await picture(view);

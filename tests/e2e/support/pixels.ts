@@ -55,6 +55,20 @@ export function isFaceColour(c: Rgba): boolean {
   return saturation(c) >= 60;
 }
 
+/** How much `channel` stands out above the larger of the other two (negative: it does not). */
+export function lead(c: Rgba, channel: 'r' | 'g' | 'b'): number {
+  const others = (['r', 'g', 'b'] as const).filter((k) => k !== channel).map((k) => c[k]);
+  return c[channel] - Math.max(...others);
+}
+
+/**
+ * The violet of the rotation's axis and arc (#7b1fa2, shaded): red and blue well above green, and dark. The −Y face's
+ * pink (#d986d9) is as red and blue, but light (luma 160); the blue +Z face has green above red.
+ */
+export function isViolet(c: Rgba): boolean {
+  return c.r - c.g >= 40 && c.b - c.g >= 60 && luma(c) < 110;
+}
+
 export interface CanvasPixels {
   readonly width: number;
   readonly height: number;
