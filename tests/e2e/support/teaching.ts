@@ -37,8 +37,8 @@ export async function shownQuaternion(view: Locator): Promise<Quat | null> {
 }
 
 /**
- * Everything that holds the store's rotation, as text, bit for bit: data-quaternion, every text field's value (the
- * five forms), and the URL's fragment.
+ * Everything that holds the store's rotation, as text, bit for bit: data-quaternion, the five forms' fields, and the
+ * URL's fragment.
  */
 export interface StoreSnapshot {
   readonly quaternion: string | null;
@@ -51,7 +51,9 @@ export async function storeSnapshot(scope: Scope): Promise<StoreSnapshot> {
   return view.evaluate((el) => {
     const root = el.getRootNode() as Document | ShadowRoot;
     const fields: Record<string, string> = {};
-    for (const input of root.querySelectorAll<HTMLInputElement>('form input[type="text"]')) fields[input.name] = input.value;
+    for (const input of root.querySelectorAll<HTMLInputElement>('form input[type="text"]')) {
+      if (/^(euler|axisAngle|quat|rotvec|matrix)\./.test(input.name)) fields[input.name] = input.value;
+    }
     return { quaternion: el.getAttribute('data-quaternion'), fields, hash: location.hash };
   });
 }
