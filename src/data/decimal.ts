@@ -123,6 +123,15 @@ function asciiText(bytes: Uint8Array, start: number, end: number): string {
 const READ_MARGIN = 1 + 2 ** -30;
 
 /**
+ * The double nearest to a double-double hi + lo (|lo| ≤ ½ulp(hi)) known to within far less than 2⁻³⁰ ulp(hi): hi,
+ * unless hi + lo is within that margin of halfway to a neighbour of hi (where the error could decide it): then NaN.
+ * The neighbour's side is taken into account, also below a power of two, where the gap is half as wide.
+ */
+export function decidedRounding(hi: number, lo: number): number {
+  return hi + lo * READ_MARGIN === hi ? hi : NaN;
+}
+
+/**
  * Reads the plain decimal at the start of bytes[start, end): [+-]digits[.digits][(e|E)[+-]digits], at least one
  * mantissa digit (src/text/numbers.ts's syntax, ASCII only), as long as it goes (an 'e' not followed by digits is not
  * taken). Writes its value, exactly Number() of that text (±0, ±Infinity beyond the largest double), to out[at] and
@@ -253,7 +262,7 @@ export function scanDecimal(bytes: Uint8Array, start: number, end: number, out: 
   const pErr = xHi * yHi - p + xHi * yLo + xLo * yHi + xLo * yLo + (dHi * POWER_LO[k]! + dLo * pHi);
   const hi = p + pErr;
   const lo = pErr - (hi - p);
-  if (hi + lo * READ_MARGIN !== hi || !(hi > 1e-280 && hi < 1e280)) {
+  if (decidedRounding(hi, lo) !== hi || !(hi > 1e-280 && hi < 1e280)) {
     out[at] = Number(asciiText(bytes, start, i));
     return i;
   }
@@ -286,6 +295,14 @@ for (let i = 0; i < 100; i++) {
 
 /** Margin, in units of the 17th significant digit, below which a decision falls back to String(x). */
 const WRITE_MARGIN = 1e-6;
+
+/**
+ * Whether a decimal at `distance` from X lies inside the interval of half-width u around X (1), outside it (−1), or
+ * too near its edge to tell from numbers known to ~1e-12 (0: then String(x) decides). Units of the 17th digit.
+ */
+export function sideOfInterval(distance: number, u: number): 1 | 0 | -1 {
+  return distance < u - WRITE_MARGIN ? 1 : distance > u + WRITE_MARGIN ? -1 : 0;
+}
 const LOG10_2 = 0.3010299956639812;
 
 function writeAscii(text: string, out: Uint8Array, pos: number): number {
@@ -380,7 +397,6 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
   // Just below 10^16 (x next to a power of ten): the integer part would have 16 digits.
   if (bigHi === 1e16 && bigLo < 0) return writeAscii(String(original), out, start);
   const u = halfUlp * pHi;
-  const uBelow = u - WRITE_MARGIN, uAbove = u + WRITE_MARGIN;
 
   // X = high · 10^8 + low + fraction: high has 9 digits, low 8, fraction ∈ [0, 1).
   const loFloor = Math.floor(bigLo);
@@ -429,12 +445,12 @@ export function writeShortest(x: number, out: Uint8Array, pos: number): number {
       below = zeros ? low + fraction : Infinity;
       above = nines ? 1e8 - low - fraction : Infinity;
     }
-    const nearest = below < above ? below : above;
-    if (nearest < uBelow) {
+    const side = sideOfInterval(below < above ? below : above, u);
+    if (side === 1) {
       j = jj;
       bestBelow = below;
       bestAbove = above;
-    } else if (nearest > uAbove) {
+    } else if (side === -1) {
       break;
     } else {
       return writeAscii(String(original), out, start);

@@ -6,7 +6,15 @@
 
 import fc from 'fast-check';
 import { describe, expect, it, vi } from 'vitest';
-import { MAX_SHORTEST_LENGTH, POWER_RANGE, powerOfTenDoubleDouble, readDecimal, writeShortest } from '../../../src/data/decimal';
+import {
+  MAX_SHORTEST_LENGTH,
+  POWER_RANGE,
+  decidedRounding,
+  powerOfTenDoubleDouble,
+  readDecimal,
+  sideOfInterval,
+  writeShortest,
+} from '../../../src/data/decimal';
 import { formatExact } from '../../../src/text/numbers';
 
 fc.configureGlobal({ seed: 0x5eed_da7a, numRuns: 3000 });
@@ -29,6 +37,13 @@ const view = new DataView(new ArrayBuffer(8));
 function nextUp(x: number): number {
   view.setFloat64(0, x);
   view.setBigUint64(0, view.getBigUint64(0) + 1n);
+  return view.getFloat64(0);
+}
+
+/** The double before x (towards 0), for finite x > 0. */
+function nextDown(x: number): number {
+  view.setFloat64(0, x);
+  view.setBigUint64(0, view.getBigUint64(0) - 1n);
   return view.getFloat64(0);
 }
 
@@ -128,6 +143,54 @@ describe('readDecimal', () => {
   });
 });
 
+describe('the rounding of a double-double, decided only outside the margin', () => {
+  const ulp1 = 2 ** -52; // ulp(1) above 1; below 1 the gap is half of it
+  it.each<[string, number, number, number]>([
+    ['well below halfway: hi', 1, ulp1 * 0.25, 1],
+    ['a little below halfway, outside the margin: hi', 1, (ulp1 / 2) * (1 - 2 ** -20), 1],
+    ['within 2⁻⁴⁰ of halfway: undecided', 1, (ulp1 / 2) * (1 - 2 ** -40), NaN],
+    ['exactly halfway: undecided', 1, ulp1 / 2, NaN],
+    ['halfway below 1, where the gap is 2⁻⁵³: undecided', 1, -ulp1 / 4, NaN],
+    ['a quarter gap below 1: hi', 1, -ulp1 / 8, 1],
+    ['negative numbers alike', -3, -(2 ** -51) * (1 - 2 ** -40), NaN],
+  ])('%s', (_, hi, lo, expected) => {
+    expect(decidedRounding(hi, lo)).toBe(expected);
+  });
+});
+
+describe('the shortest-decimal decisions, taken only outside the margin', () => {
+  it.each<[number, number, 1 | 0 | -1]>([
+    [0.5, 0.6, 1],
+    [0.6 - 1e-5, 0.6, 1],
+    [0.6 - 1e-7, 0.6, 0],
+    [0.6, 0.6, 0],
+    [0.6 + 1e-7, 0.6, 0],
+    [0.6 + 1e-5, 0.6, -1],
+    [Infinity, 11, -1],
+  ])('a decimal %s from X, half-width %s: %s', (distance, u, side) => {
+    expect(sideOfInterval(distance, u)).toBe(side);
+  });
+});
+
+describe('readDecimal at exact ties that need an inexact power of ten', () => {
+  // Between 2^52 and 2^53 the doubles are the integers, so k + 0.5 is exactly halfway (17 digits, E = −1); below,
+  // k + 0.25 (18 digits) and k + 0.125 (19 digits). 10^−1 … 10^−3 are not doubles, so the double-double product
+  // lands within ~2⁻¹⁰⁴ of the tie, on either side: only the margin sends these to Number(), which takes the even one.
+  it.each<[string, number, number]>([
+    ['k + 0.5 in [2^52, 2^53)', 2 ** 52, 0.5],
+    ['k + 0.25 in [2^51, 2^52)', 2 ** 51, 0.25],
+    ['k + 0.125 in [2^50, 2^51)', 2 ** 50, 0.125],
+  ])('%s', (_, base, half) => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 2 ** 30 }), fc.boolean(), (k, negative) => {
+        const text = `${negative ? '-' : ''}${base + k}${String(half).slice(1)}`;
+        return Object.is(read(text), Number(text));
+      }),
+      { numRuns: 20000 },
+    );
+  });
+});
+
 describe('writeShortest', () => {
   it.each<[number, string]>([
     [0, '0'],
@@ -187,7 +250,7 @@ describe('writeShortest', () => {
   it('is formatExact next to every power of ten and of two', () => {
     for (let e = -320; e <= 308; e++) {
       const p = Number(`1e${e}`);
-      for (const x of [p, nextUp(p), -p]) expect(write(x), `near 1e${e}`).toBe(formatExact(x));
+      for (const x of [p, nextUp(p), -p, p > 0 ? nextDown(p) : p]) expect(write(x), `near 1e${e}`).toBe(formatExact(x));
     }
     for (let e = -1074; e <= 1023; e++) {
       const p = 2 ** e;
