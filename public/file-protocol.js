@@ -3,4 +3,7 @@
 if (location.protocol === 'file:') {
   var notice = document.getElementById('served-over-http');
   if (notice) notice.hidden = false;
+  // The page's stylesheet does not load from file:// either: the rest of the page would show unstyled and dead.
+  var page = document.getElementById('page');
+  if (page) page.hidden = true;
 }

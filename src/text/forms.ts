@@ -22,7 +22,7 @@ import {
 } from '../math';
 import { fromRadians, toRadians, type Conventions } from './conventions';
 import { eulerForm } from './eulerForm';
-import { decimalPlaces, formatDisplay, parseNumber } from './numbers';
+import { decimalPlaces, formatDisplay, parseNumber, shorten } from './numbers';
 
 export type FormId = 'euler' | 'axisAngle' | 'quat' | 'rotvec' | 'matrix';
 
@@ -328,7 +328,7 @@ export function parseFormList(text: string, what: string): FormId[] {
   if (names.length === 0) throw new RangeError(`${what} names no forms: give some of ${FORM_IDS.join(', ')}.`);
   for (const name of names) {
     if (!(FORM_IDS as readonly string[]).includes(name)) {
-      throw new RangeError(`${what} has "${name.slice(0, 24)}", which is not a form: use ${FORM_IDS.join(', ')}.`);
+      throw new RangeError(`${what} has "${shorten(name)}", which is not a form: use ${FORM_IDS.join(', ')}.`);
     }
   }
   if (new Set(names).size !== names.length) throw new RangeError(`${what} names a form twice.`);

@@ -5,6 +5,7 @@
  */
 
 import { createStore, type Store } from '../store';
+import { shorten } from '../text/numbers';
 import { element } from './dom';
 import type { LinkExtension } from './share';
 
@@ -35,7 +36,7 @@ export function parseShowList(text: string, what: string): ShowOptions {
   const names = text.split(',').map((n) => n.trim()).filter((n) => n !== '');
   for (const name of names) {
     if (!(SHOW_NAMES as readonly string[]).includes(name)) {
-      throw new RangeError(`${what} has "${name.slice(0, 24)}", which is not something to show: use ${SHOW_NAMES.join(', ')}.`);
+      throw new RangeError(`${what} has "${shorten(name)}", which is not something to show: use ${SHOW_NAMES.join(', ')}.`);
     }
   }
   return { axis: names.includes('axis'), bodyAxes: names.includes('bodyAxes'), gimbal: names.includes('gimbal') };

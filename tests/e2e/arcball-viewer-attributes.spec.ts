@@ -79,6 +79,8 @@ test('a notice never cuts an emoji in half, whatever attribute quotes it', async
         `<arcball-viewer id="e${k}" euler="${value}"></arcball-viewer>`,
         `<arcball-viewer id="q${k}" quaternion="1,0,0,${value}"></arcball-viewer>`,
         `<arcball-viewer id="s${k}" euler-sequence="${value}"></arcball-viewer>`,
+        `<arcball-viewer id="f${k}" panel forms="${value}"></arcball-viewer>`,
+        `<arcball-viewer id="v${k}" show="${value}"></arcball-viewer>`,
       ];
     })
     .join('\n');
@@ -89,7 +91,7 @@ test('a notice never cuts an emoji in half, whatever attribute quotes it', async
       text: el.shadowRoot!.querySelector('[role="alert"]:not([hidden])')?.textContent ?? null,
     })),
   );
-  expect(texts).toHaveLength(12);
+  expect(texts).toHaveLength(20);
   for (const { id, text } of texts) {
     expect(text, `${id} shows a notice`).toContain('arcball-viewer');
     expect(text, `${id} quotes the value`).toContain('😀');

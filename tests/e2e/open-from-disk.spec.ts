@@ -16,9 +16,9 @@ test('dist/index.html opened from disk says it must be served over http, with th
   await expect(notice).toBeVisible();
   await expect(notice).toContainText('python3 -m http.server');
   await expect(notice).toContainText('http://localhost:8000/');
-  // It comes first, above the app's header.
-  const noticeTop = (await notice.boundingBox())!.y;
-  expect(noticeTop).toBeLessThan((await page.getByRole('heading', { name: 'ARCBALL', exact: true }).boundingBox())!.y);
+  // It is all there is: the rest of the page, unstyled and dead without its script, is hidden.
+  await expect(page.getByRole('heading', { name: 'ARCBALL', exact: true })).toBeHidden();
+  await expect(page.getByRole('button', { name: 'Copy link' })).toBeHidden();
   // The app itself did not start: no forms.
   await expect(page.getByRole('form')).toHaveCount(0);
 
