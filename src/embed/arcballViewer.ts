@@ -265,7 +265,7 @@ export class ArcballViewer extends HTMLElement {
       const value = this.getAttribute(attribute);
       if (value !== null) params.set(key, value);
     }
-    const problems = readExercise(params, this.#conventions, this.#exercise);
+    const problems = readExercise(params, this.#conventions.get(), this.#exercise);
     this.#setProblem('exercise', problems.length ? `arcball-viewer: ${problems.join(' ')}` : undefined);
   }
 

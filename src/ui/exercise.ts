@@ -8,6 +8,7 @@
 import { IDENTITY_QUAT, quatAngleBetween, type Quat } from '../math';
 import { rotationInWords } from '../scene/rotationWords';
 import { createStore, type ConventionsStore, type RotationStore, type Store } from '../store';
+import type { Conventions } from '../text/conventions';
 import { parseFormList, type FormId } from '../text/forms';
 import { formatLink } from '../text/link';
 import { formatExact, parseNumber } from '../text/numbers';
@@ -49,15 +50,18 @@ export function parseTolerance(text: string, what: string): number {
   return value;
 }
 
-/** Reads the exercise parameters of a link (or the element's attributes, by the same names); returns the problems. */
-export function readExercise(params: ReadonlyMap<string, string>, conventions: ConventionsStore, exercise: Store<Exercise>): string[] {
+/**
+ * Reads the exercise parameters of a link (or the element's attributes, by the same names), the target's numbers in
+ * `conventions` (the link's own settings, or the element's); returns the problems.
+ */
+export function readExercise(params: ReadonlyMap<string, string>, conventions: Conventions, exercise: Store<Exercise>): string[] {
   const problems: string[] = [];
   let next: Exercise = NO_EXERCISE;
   for (const [key, id] of Object.entries(TARGET_KEYS)) {
     const value = params.get(key);
     if (value === undefined) continue;
     try {
-      next = { ...next, target: readRotationText(id, value, conventions.get(), `The target ${key}=`).rotation };
+      next = { ...next, target: readRotationText(id, value, conventions, `The target ${key}=`).rotation };
     } catch (error) {
       if (!(error instanceof RangeError)) throw error;
       problems.push(error.message);
@@ -89,7 +93,7 @@ export function readExercise(params: ReadonlyMap<string, string>, conventions: C
 export function exerciseLinkExtension(exercise: Store<Exercise>, conventions: ConventionsStore): LinkExtension {
   return {
     keys: [...Object.keys(TARGET_KEYS), 'tol', 'exercise', 'hide'],
-    read: (params) => readExercise(params, conventions, exercise),
+    read: (params, linkConventions) => readExercise(params, linkConventions, exercise),
     write() {
       const e = exercise.get();
       const out: [string, string][] = [];

@@ -4,6 +4,7 @@
  */
 
 import type { ConventionsStore, RotationStore } from '../store';
+import { DEFAULT_CONVENTIONS, type Conventions } from '../text/conventions';
 import { formatLink, parseLink } from '../text/link';
 import { copyText } from './clipboard';
 
@@ -11,8 +12,12 @@ import { copyText } from './clipboard';
 export interface LinkExtension {
   /** The parameter names it reads. */
   readonly keys: readonly string[];
-  /** Takes the link's values of its keys (all of them, present or not); returns what it could not read. */
-  read(params: ReadonlyMap<string, string>): string[];
+  /**
+   * Takes the link's values of its keys (all of them, present or not); returns what it could not read. Numbers in them
+   * are in `linkConventions`: the link's own settings, the defaults where it gives none (like its rotation), not the
+   * settings the app remembers.
+   */
+  read(params: ReadonlyMap<string, string>, linkConventions: Conventions): string[];
   /** Its parameters as they should be written now ('' writes a bare key). */
   write(): (readonly [string, string])[];
   /** Calls `listener` when what write() returns may have changed; returns the unsubscribe function. */
@@ -54,7 +59,8 @@ export function connectUrlState(
     if (location.hash === currentFragment(store, conventions, extensions)) return; // our own link
     const link = parseLink(location.hash, otherKeys);
     if (Object.keys(link.conventions).length > 0) conventions.set({ ...conventions.get(), ...link.conventions });
-    const problems = [...link.problems, ...extensions.flatMap((e) => e.read(link.params))];
+    const linkConventions = { ...DEFAULT_CONVENTIONS, ...link.conventions };
+    const problems = [...link.problems, ...extensions.flatMap((e) => e.read(link.params, linkConventions))];
     if (link.rotation) store.set(link.rotation);
     notice.hidden = problems.length === 0;
     if (problems.length > 0) {
