@@ -146,7 +146,13 @@ export function createBodyAxisLabels(): BodyAxisLabels {
           // The letter's box, roughly (a letter and a prime: about 1 em wide, 1.2 em tall), centred on the point.
           const halfW = 0.5 * font;
           const halfH = 0.6 * font;
-          const points = [[px, py], [px - halfW, py - halfH], [px + halfW, py - halfH], [px - halfW, py + halfH], [px + halfW, py + halfH]] as const;
+          const points = [
+            [px, py],
+            [px - halfW, py - halfH],
+            [px + halfW, py - halfH],
+            [px - halfW, py + halfH],
+            [px + halfW, py + halfH],
+          ] as const;
           const inView = points.every(([x, y]) => x >= 0 && y >= 0 && x <= width && y <= height);
           if (inView && !points.some(([x, y]) => coversCube(rotation, x, y, width, height))) {
             style = `${font}|${Math.round(px - halfW)}|${Math.round(py - halfH)}`;

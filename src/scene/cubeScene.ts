@@ -82,7 +82,7 @@ export function projectToView(p: readonly [number, number, number], width: numbe
   return [width / 2 + p[0] * s, height / 2 - p[1] * s];
 }
 
-/** Whether the cube (the unit cube turned by `rotation`) is seen at the view's point (x, y), CSS px from its top left. */
+/** Whether the cube (the unit cube turned by `rotation`) is seen at the view's point (x, y), CSS px from top left. */
 export function coversCube(rotation: Quat, x: number, y: number, width: number, height: number): boolean {
   const perUnit = Math.min(width, height) / 2 / VIEW_HALF_EXTENT;
   // The ray from the camera through the point's spot at depth 0, in the cube's coordinates: m^T · (origin, direction).
@@ -303,7 +303,9 @@ function worldLines(): { geometry: BufferGeometry; axisVertices: number; writeGh
   allColors.set(colors);
   allColors.set(ghostColors, colors.length);
   const position = dynamicAttribute(all, 3);
-  const geometry = new BufferGeometry().setAttribute('position', position).setAttribute('color', new BufferAttribute(allColors, 3));
+  const geometry = new BufferGeometry()
+    .setAttribute('position', position)
+    .setAttribute('color', new BufferAttribute(allColors, 3));
   return {
     geometry,
     axisVertices,
@@ -326,7 +328,10 @@ export interface CubeScene {
   readonly camera: PerspectiveCamera;
   /** The object whose quaternion shows the rotation. */
   readonly cube: Group;
-  /** Sets the scene up for one view's frame: everything it draws, and the camera fitted to the view (smaller side ±VIEW_HALF_EXTENT). */
+  /**
+   * Sets the scene up for one view's frame: everything it draws, and the camera fitted to the view (smaller side
+   * ±VIEW_HALF_EXTENT).
+   */
   prepare(state: ViewDrawState): void;
   dispose(): void;
 }
@@ -412,7 +417,8 @@ export function createCubeScene(): CubeScene {
       if (key !== writtenOverlay) {
         writtenOverlay = key;
         const { writer } = triangles;
-        overlayIndices = key === '' ? 0 : writeOverlays(writer, state.rotation, overlays, state.turn) ? writer.indexCount - writer.firstIndex : 0;
+        const any = key !== '' && writeOverlays(writer, state.rotation, overlays, state.turn);
+        overlayIndices = any ? writer.indexCount - writer.firstIndex : 0;
         if (overlayIndices > 0) {
           markChanged(triangles.geometry.getAttribute('position') as BufferAttribute, 3 * writer.vertexCount);
           markChanged(triangles.geometry.getAttribute('color') as BufferAttribute, 3 * writer.vertexCount);

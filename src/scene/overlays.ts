@@ -227,7 +227,7 @@ const ROTATION_COLOR = linear(ROTATION_AXIS_COLOR);
 const LETTER_COLORS = AXIS_COLORS.map(linear);
 const PIVOT = linear(PIVOT_COLOR);
 
-/** The point of the arc about `axis` where it starts (unit, perpendicular to the axis), and the arc's second basis vector. */
+/** Where the arc about the unit `axis` starts (u: unit, perpendicular to the axis), and v = axis × u. */
 export function arcStart(axis: Vec3): { u: V; v: V } {
   const along = dot(ARC_START_TOWARDS, axis);
   const towards = combine(ARC_START_TOWARDS, 1, axis, -along);
@@ -275,7 +275,8 @@ function letterOf(axis: Vec3, frame: Mat3 | undefined): number {
 
 /** The intrinsic sequence that is the same rotation: 'ABC' itself, or for an extrinsic 'abc', 'CBA' (angles reversed). */
 export function intrinsicSequence(sequence: EulerSequence): EulerSequence {
-  return (describeEulerSequence(sequence).intrinsic ? sequence : [...sequence].reverse().join('').toUpperCase()) as EulerSequence;
+  if (describeEulerSequence(sequence).intrinsic) return sequence;
+  return [...sequence].reverse().join('').toUpperCase() as EulerSequence;
 }
 
 /** The planes of the three rings (world unit normals, outer, middle, inner), for a drawn rotation. */
@@ -346,7 +347,8 @@ export function writeOverlays(
   const matrix = quatToMatrix(rotation);
   out.reset(matrix);
   if (turn) {
-    const color = turn.kind === 'rotation' ? ROTATION_COLOR : LETTER_COLORS[letterOf(turn.axis, turn.kind === 'body' ? matrix : undefined)]!;
+    const letter = letterOf(turn.axis, turn.kind === 'body' ? matrix : undefined);
+    const color = turn.kind === 'rotation' ? ROTATION_COLOR : LETTER_COLORS[letter]!;
     axisWithArc(out, turn.axis, turn.sweptRad, turn.kind === 'rotation' ? ROTATION_ARC_RADIUS : TURN_ARC_RADIUS, color);
   }
   // Play's turn is the rotation's own axis and angle so far: drawn once.

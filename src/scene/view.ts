@@ -1,11 +1,14 @@
 /**
  * The cube view: in `container`, one interactive element (the surface: focus, pointer and keys go to it) holding the
- * drawing (a canvas the shared renderer puts there and may swap), the world axes' letters, the legend and the arcball
- * circles shown while dragging. Draws only when what it shows changes (the rotation, a shown rotation, a turn, an
- * overlay, the size), at most once per animation frame. The container carries data-quaternion="w,x,y,z" (the store's
- * rotation, full precision) for tests and course pages; while it draws another rotation (an animation, an Euler stage
- * held), also data-shown-quaternion (the rotation drawn in the last frame) and, while that moves, data-animating="true".
- * The surface's accessible description says the store's rotation in words.
+ * drawing (a canvas the shared renderer puts there and may swap), the letters of the world axes and of the cube's own,
+ * the legend and the arcball circles shown while dragging. It is also what the teaching tools draw with: a rotation
+ * shown instead of the store's (show), a turn's axis and arc (setTurn), the overlays (setOverlays); all of it is
+ * this view's own draw state, passed to the shared scene with each frame.
+ *
+ * Draws only when what it shows changes, at most once per animation frame. The container carries
+ * data-quaternion="w,x,y,z" (the store's rotation, full precision) for tests and course pages; while the view draws
+ * another rotation (an animation, an Euler stage held) also data-shown-quaternion (the rotation of its last frame),
+ * and data-animating="true" while that moves. The surface's accessible description says the store's rotation in words.
  */
 
 import type { Quat } from '../math';
@@ -159,7 +162,8 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
 }
 
 function sameOverlays(a: ViewOverlays, b: ViewOverlays): boolean {
-  const sameTarget = a.target === b.target || (a.target !== undefined && b.target !== undefined && a.target.every((v, i) => v === b.target![i]));
+  const sameTarget =
+    a.target === b.target || (a.target !== undefined && b.target !== undefined && a.target.every((v, i) => v === b.target![i]));
   return a.rotationAxis === b.rotationAxis && a.bodyAxes === b.bodyAxes && a.gimbal === b.gimbal && sameTarget;
 }
 
