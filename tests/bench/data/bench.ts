@@ -289,7 +289,13 @@ export async function main(): Promise<void> {
     console.log(`Ratio ARCBALL / NumPy+SciPy, end to end (goal ≤ 0.25, at least ≤ 1.0): wall clock ${wallRatio.toFixed(3)} (${verdict(wallRatio)}), CPU ${cpuRatio.toFixed(3)} (${verdict(cpuRatio)}).`);
     console.log(`  By stage (CPU): reading ${(ours.load.cpu / theirs.cpu.loadtxt).toFixed(2)} of loadtxt; converting and writing ${((ours.convert.cpu + ours.write.cpu) / (theirs.cpu.convert + theirs.cpu.savetxt)).toFixed(2)} of as_euler + savetxt.`);
     console.log(`  Not in the total: ARCBALL's quaternions → Euler angles alone, as numbers: ${seconds(ours.eulerOnly.wall).trim()} wall, ${seconds(ours.eulerOnly.cpu).trim()} CPU (SciPy: ${seconds(theirs.cpu.convert).trim()} CPU).`);
-    console.log('  On a machine shared with other work the wall clock of each side varies with the load at its moment; CPU time does much less.');
+    const busyOurs = ours.total.wall / ours.total.cpu, busyTheirs = theirs.wall.total / theirs.cpu.total;
+    if (busyOurs > 1.3 || busyTheirs > 1.3) {
+      console.log(
+        `  The machine was busy: the wall clock was ${busyOurs.toFixed(1)}× the CPU time for ARCBALL and ${busyTheirs.toFixed(1)}× for NumPy+SciPy, ` +
+          'at different moments, so the wall-clock ratio says more about the load than about the code: the CPU ratio is the fair one.',
+      );
+    }
     console.log(
       `Agreement over ${agreement.rows} rows: time column ${agreement.timeMismatches === 0 ? 'bit for bit' : `${agreement.timeMismatches} rows differ`}; ` +
         `angles within ${agreement.worstAngle.toExponential(2)} rad (wrapped) in ${agreement.rows - agreement.differentAngles} rows; ` +
