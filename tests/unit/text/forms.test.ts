@@ -284,7 +284,9 @@ describe('parseFormList', () => {
     ['euler,quaternion', /^\?forms= has "quaternion", which is not a form: use euler, axisAngle, quat, rotvec, matrix\.$/],
     ['Euler', /has "Euler", which is not a form/],
     ['quat,quat', /^\?forms= names a form twice\.$/],
-    [`${'x'.repeat(100)}`, /^\?forms= has "x{24}", which is not a form/],
+    // Quoted short: 24 characters and …, never an emoji cut in half.
+    [`${'x'.repeat(100)}`, /^\?forms= has "x{24}…", which is not a form/],
+    [`${'😀'.repeat(30)}`, /^\?forms= has "(😀){24}…", which is not a form/u],
   ])('%j is refused: %s', (text, message) => {
     const error = thrown(() => parseFormList(text, '?forms='));
     expect(error).toBeInstanceOf(RangeError);

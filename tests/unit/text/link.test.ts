@@ -128,6 +128,13 @@ describe('what cannot be read is a problem, and the rest of the link still appli
     expect(link.problems[0]).toMatch(/^#matrix=: This matrix is a reflection/);
   });
 
+  it('a setting given twice: the last is used, and it is said', () => {
+    const link = parseLink('#euler=90,0,0&seq=XYZ&seq=ZYX');
+    expect(link.conventions).toEqual({ eulerSequence: 'ZYX' });
+    expect(rotationAngle(link.rotation!, QZ90)).toBeLessThanOrEqual(1e-15); // read in ZYX: ψ first
+    expect(link.problems).toEqual(['The link gives seq= twice: the last one is used.']);
+  });
+
   it('the rotation given twice: the first is used, and it is said', () => {
     const link = parseLink('#q=1,0,0,0&euler=0,0,90');
     expect(link.rotation).toEqual([1, 0, 0, 0]);
