@@ -52,7 +52,10 @@ const OUTER_PIVOT_LENGTH = 0.09;
 const NO_ANGLE = 1e-9;
 
 const SIDES = 6;
-const FULL_CIRCLE_SEGMENTS = 96;
+const SIDE_COS = Array.from({ length: SIDES }, (_, k) => Math.cos((2 * Math.PI * k) / SIDES));
+const SIDE_SIN = Array.from({ length: SIDES }, (_, k) => Math.sin((2 * Math.PI * k) / SIDES));
+/** Segments of a whole circle: a ring 0.7 R across deviates from its chords by under 0.2 px at R = 300 px. */
+const FULL_CIRCLE_SEGMENTS = 72;
 
 /** The sun's direction (cubeScene.ts puts a directional light at (1.5, 2, 3)); the rest is ambient. */
 const SUN: Vec3 = normalize([1.5, 2, 3]);
@@ -121,16 +124,23 @@ export class TriangleWriter {
 
   /** A vertex at world point p with world normal n, in `color` shaded by the sun. Returns its index. */
   vertex(p: Vec3, n: Vec3, color: Color): number {
+    return this.vertexAt(p[0], p[1], p[2], n[0], n[1], n[2], color);
+  }
+
+  /** vertex() with the point and the normal as numbers (the rings' inner loop, which must not allocate). */
+  vertexAt(px: number, py: number, pz: number, nx: number, ny: number, nz: number, color: Color): number {
     const i = this.vertexCount++;
     if (3 * i + 3 > this.positions.length) throw new Error('The overlay has more vertices than its buffer holds.');
     const m = this.toBody;
-    this.positions[3 * i] = m[0] * p[0] + m[1] * p[1] + m[2] * p[2];
-    this.positions[3 * i + 1] = m[3] * p[0] + m[4] * p[1] + m[5] * p[2];
-    this.positions[3 * i + 2] = m[6] * p[0] + m[7] * p[1] + m[8] * p[2];
-    const shade = AMBIENT + DIFFUSE * Math.max(0, dot(n, SUN));
-    this.colors[3 * i] = color.r * shade;
-    this.colors[3 * i + 1] = color.g * shade;
-    this.colors[3 * i + 2] = color.b * shade;
+    const positions = this.positions;
+    positions[3 * i] = m[0] * px + m[1] * py + m[2] * pz;
+    positions[3 * i + 1] = m[3] * px + m[4] * py + m[5] * pz;
+    positions[3 * i + 2] = m[6] * px + m[7] * py + m[8] * pz;
+    const shade = AMBIENT + DIFFUSE * Math.max(0, nx * SUN[0] + ny * SUN[1] + nz * SUN[2]);
+    const colors = this.colors;
+    colors[3 * i] = color.r * shade;
+    colors[3 * i + 1] = color.g * shade;
+    colors[3 * i + 2] = color.b * shade;
     return i;
   }
 
@@ -193,7 +203,9 @@ export class TriangleWriter {
    * angle `from` to `to` (radians, counterclockwise from u towards v), closed if it goes all the way round.
    */
   arc(u: Vec3, v: Vec3, radius: number, tube: number, from: number, to: number, color: Color): void {
-    const normal = cross(u, v);
+    const [ux, uy, uz] = u;
+    const [vx, vy, vz] = v;
+    const [wx, wy, wz] = cross(u, v);
     const sweep = to - from;
     const closed = Math.abs(sweep) >= 2 * Math.PI - 1e-12;
     const segments = Math.max(2, Math.ceil((Math.abs(sweep) / (2 * Math.PI)) * FULL_CIRCLE_SEGMENTS));
@@ -201,11 +213,18 @@ export class TriangleWriter {
     const start = this.vertexCount;
     for (let s = 0; s < rings; s++) {
       const t = from + (sweep * s) / segments;
-      const radial = combine(u, Math.cos(t), v, Math.sin(t));
+      const c = Math.cos(t);
+      const sn = Math.sin(t);
+      const rx = ux * c + vx * sn;
+      const ry = uy * c + vy * sn;
+      const rz = uz * c + vz * sn;
       for (let k = 0; k < SIDES; k++) {
-        const phi = (2 * Math.PI * k) / SIDES;
-        const n = combine(radial, Math.cos(phi), normal, Math.sin(phi));
-        this.vertex(combine(radial, radius, n, tube), n, color);
+        const cp = SIDE_COS[k]!;
+        const sp = SIDE_SIN[k]!;
+        const nx = rx * cp + wx * sp;
+        const ny = ry * cp + wy * sp;
+        const nz = rz * cp + wz * sp;
+        this.vertexAt(rx * radius + nx * tube, ry * radius + ny * tube, rz * radius + nz * tube, nx, ny, nz, color);
       }
     }
     for (let s = 0; s < segments; s++) {

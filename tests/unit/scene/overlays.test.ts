@@ -222,7 +222,7 @@ describe('writeOverlays', () => {
     const colours = hues(out);
     for (const [k, radius] of [GIMBAL_RADII[2], GIMBAL_RADII[1], GIMBAL_RADII[0]].entries()) {
       const onRing = vertices.filter((p, i) => Math.abs(Math.hypot(...p) - radius) < 0.02 && distance(colours[i]!, hueOf(AXIS_COLORS[k]!)) < 1e-6);
-      expect(onRing.length, `ring ${k}`).toBeGreaterThanOrEqual(96 * 6 * 0.9);
+      expect(onRing.length, `ring ${k}`).toBeGreaterThanOrEqual(72 * 6);
     }
   });
 
