@@ -65,6 +65,8 @@ export function createHistory(store: RotationStore, limit = HISTORY_LIMIT): Hist
     } finally {
       replaying = false;
     }
+    // A step still open (a key burst under way) starts afresh: its next change is a new step, after the undo.
+    recorded = false;
     publish();
   };
 
