@@ -127,6 +127,25 @@ test('Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y and ⌘Z outside text fields; in a text field
   }
 });
 
+test('Ctrl+Z in the middle of a burst of keys, then more keys: those keys are a step of their own', async ({ page }) => {
+  await openPaused(page, './');
+  await cubeCanvas(page).focus();
+  await page.keyboard.press('ArrowRight');
+  await page.clock.runFor(100);
+  await page.keyboard.press('Control+z');
+  await expect(cubeView(page), 'the key undone').toHaveAttribute('data-quaternion', '1,0,0,0');
+  await page.clock.runFor(100);
+  await page.keyboard.press('ArrowLeft'); // 200 ms after the first key: the same burst, by the clock
+  await page.clock.runFor(KEY_BURST_MS + 100);
+  expect(await readQuaternion(cubeView(page))).toBeSameRotation(quatAbout([0, 1, 0], -5), 1e-15);
+  await expect(button(page, 'Undo'), 'the key after the Undo can be undone').toBeEnabled();
+  await expect(button(page, 'Redo'), 'a change after an Undo drops what could be redone').toBeDisabled();
+  await button(page, 'Undo').click();
+  await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
+  await button(page, 'Redo').click();
+  expect(await readQuaternion(cubeView(page))).toBeSameRotation(quatAbout([0, 1, 0], -5), 1e-15);
+});
+
 test('at least 100 steps are kept, back to the link’s rotation and no further', async ({ page }) => {
   test.slow(); // 2 × 105 key presses on a loaded machine
   await openPaused(page, './#euler=0,0,90');
