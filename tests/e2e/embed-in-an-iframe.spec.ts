@@ -95,7 +95,11 @@ test.describe('?embed', () => {
     await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
     await expect(page.getByRole('form')).toHaveCount(0);
     await expect(page.getByRole('button', { name: 'Copy link' })).toBeHidden();
-    await expect(page.getByRole('heading', { name: 'ARCBALL' })).toBeHidden();
+    // The page's one heading stays for screen readers (a page needs one), visually hidden: its header is 1 px.
+    const heading = page.getByRole('heading', { name: 'ARCBALL', level: 1 });
+    await expect(heading).toHaveCount(1);
+    const header = await heading.evaluate((el) => el.closest('header')!.getBoundingClientRect().toJSON() as DOMRect);
+    expect([header.width, header.height]).toEqual([1, 1]);
 
     const viewport = page.viewportSize()!;
     expectFillsWithoutScrollbars(await page.evaluate(layoutOf), viewport.width, viewport.height);
