@@ -30,6 +30,20 @@ export interface AxisLabels {
   layout(width: number, height: number): void;
   /** Shows the legend's row for the cube's own axes, or hides it while they are not drawn. */
   setBodyAxes(shown: boolean): void;
+  /** Where the letters and the legend are (CSS px, roughly: a letter's box), as laid out last. */
+  readonly occupied: readonly Box[];
+}
+
+/** A box in the view, CSS px from its top left. */
+export interface Box {
+  readonly left: number;
+  readonly top: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+function overlaps(a: Box, b: Box): boolean {
+  return a.left < b.left + b.width && b.left < a.left + a.width && a.top < b.top + b.height && b.top < a.top + a.height;
 }
 
 /** The letters' font size, CSS px, in a view of this size. */
@@ -65,9 +79,15 @@ export function createAxisLabels(): AxisLabels {
   dashed.append(dashes, dashedWords);
   legend.append(solid, dashed);
   let small: boolean | undefined;
+  const occupied: Box[] = [];
+  const placeLetter = (el: HTMLElement, left: number, top: number, width: number, height: number) => {
+    place(el, left, top);
+    occupied.push({ left, top, width, height });
+  };
 
   return {
     elements: [x, y, z, legend],
+    occupied,
     setBodyAxes(shown) {
       solid.hidden = !shown;
     },
@@ -82,15 +102,16 @@ export function createAxisLabels(): AxisLabels {
       const letterH = 1.2 * font;
       for (const label of [x, y, z]) label.style.fontSize = `${font}px`;
       // x: past the axis' end if it fits, else just above its end.
-      if (cx + tip + GAP_PX + letterW <= width - GAP_PX) place(x, cx + tip + GAP_PX, cy - letterH / 2);
-      else place(x, cx + tip - letterW, cy - GAP_PX - letterH);
+      occupied.length = 0;
+      if (cx + tip + GAP_PX + letterW <= width - GAP_PX) placeLetter(x, cx + tip + GAP_PX, cy - letterH / 2, letterW, letterH);
+      else placeLetter(x, cx + tip - letterW, cy - GAP_PX - letterH, letterW, letterH);
       // y: above the axis' end if it fits, else just right of its end.
-      if (cy - tip - GAP_PX - letterH >= GAP_PX) place(y, cx - letterW / 2, cy - tip - GAP_PX - letterH);
-      else place(y, cx + GAP_PX, cy - tip);
+      if (cy - tip - GAP_PX - letterH >= GAP_PX) placeLetter(y, cx - letterW / 2, cy - tip - GAP_PX - letterH, letterW, letterH);
+      else placeLetter(y, cx + GAP_PX, cy - tip, letterW, letterH);
       // z: centred on the diagonal down-left, at the x and y letters' distance.
       const d = (0.85 * radius) / Math.SQRT2;
       const zW = 1.6 * font;
-      place(z, cx - d - zW / 2, cy + d - letterH / 2);
+      placeLetter(z, cx - d - zW / 2, cy + d - letterH / 2, zW, letterH);
 
       const isSmall = Math.min(width, height) < SMALL_VIEW_PX;
       if (isSmall !== small) {
@@ -99,6 +120,8 @@ export function createAxisLabels(): AxisLabels {
         dashedWords.textContent = small ? 'world' : 'world axes';
         legend.classList.toggle('view-legend-small', small);
       }
+      // The legend's size, read once per layout (a size change), with its margin.
+      occupied.push({ left: 0, top: 0, width: legend.offsetWidth + 14, height: legend.offsetHeight + 10 });
     },
   };
 }
@@ -116,9 +139,10 @@ export interface BodyAxisLabels {
   readonly elements: readonly HTMLElement[];
   /**
    * Puts x′, y′, z′ beyond the tips of the cube's axes for a cube drawn at `rotation` in a view of this size (CSS px),
-   * each only where it covers no part of the cube (as the world letters never do); all hidden unless `shown`.
+   * each only where it covers no part of the cube (as the world letters never do) and none of the `occupied` boxes
+   * (the world letters, the legend); all hidden unless `shown`.
    */
-  update(rotation: Quat, shown: boolean, width: number, height: number): void;
+  update(rotation: Quat, shown: boolean, width: number, height: number, occupied: readonly Box[]): void;
 }
 
 export function createBodyAxisLabels(): BodyAxisLabels {
@@ -135,7 +159,7 @@ export function createBodyAxisLabels(): BodyAxisLabels {
   const shownAs = ['', '', ''];
   return {
     elements: letters,
-    update(rotation, shown, width, height) {
+    update(rotation, shown, width, height, occupied) {
       const font = letterFontPx(width, height);
       const m = shown ? quatToMatrix(rotation) : undefined;
       letters.forEach((el, i) => {
@@ -154,7 +178,9 @@ export function createBodyAxisLabels(): BodyAxisLabels {
             [px + halfW, py + halfH],
           ] as const;
           const inView = points.every(([x, y]) => x >= 0 && y >= 0 && x <= width && y <= height);
-          if (inView && !points.some(([x, y]) => coversCube(rotation, x, y, width, height))) {
+          const box = { left: px - halfW, top: py - halfH, width: 2 * halfW, height: 2 * halfH };
+          const clear = inView && !occupied.some((other) => overlaps(box, other));
+          if (clear && !points.some(([x, y]) => coversCube(rotation, x, y, width, height))) {
             style = `${font}|${Math.round(px - halfW)}|${Math.round(py - halfH)}`;
           }
         }

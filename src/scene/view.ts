@@ -95,7 +95,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
       surface.classList.toggle('view-no-webgl', unavailable);
     }
     labels.setBodyAxes(overlays.bodyAxes);
-    bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight);
+    bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight, labels.occupied);
   };
   const invalidate = () => {
     if (frame === 0) frame = requestAnimationFrame(draw);
