@@ -15,6 +15,7 @@
  */
 
 import { createHistory, mountArcball } from '../app';
+import type { History } from '../history';
 import { IDENTITY_QUAT, parseEulerSequence, quatAngleBetween, type Quat } from '../math';
 import { sharedRendererHolderCount } from '../scene/sharedRenderer';
 import { createConventionsStore, createRotationStore } from '../store';
@@ -110,7 +111,8 @@ export class ArcballViewer extends HTMLElement {
   readonly #conventions = createConventionsStore();
   readonly #show = createShowStore();
   readonly #exercise = createExerciseStore();
-  readonly #history = createHistory(this.#store);
+  /** Made once the start rotation is set: Undo goes no further back than the rotation the attributes give. */
+  #history: History | undefined;
   readonly #viewRoot = document.createElement('div');
   readonly #panelRoot = document.createElement('div');
   readonly #toolsRoot = document.createElement('div');
@@ -224,6 +226,7 @@ export class ArcballViewer extends HTMLElement {
     }
     this.#showProblems();
     this.#toolsRoot.hidden = !panel;
+    this.#history ??= createHistory(this.#store); // at the first mount: after the start rotation is set
     this.#unmount = mountArcball(
       { rotation: this.#store, conventions: this.#conventions, show: this.#show, exercise: this.#exercise, history: this.#history },
       {
