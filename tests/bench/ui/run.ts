@@ -3,7 +3,8 @@
  * WebGL, SwiftShader), side by side in one run. Started by ./bench.mjs. Options: --moves N (pointer moves per drag
  * round, 40), --rounds N (timed drag rounds per page, 9), --loads N (timed loads per page, 5), --no-embed,
  * --profile (a CPU profile of one drag round per page: the functions with the most self time), --ref REF (build the
- * app from that commit instead of the working tree).
+ * app from that commit instead of the working tree), --fragment F (the app's pages open at #F, e.g.
+ * --fragment 'euler=30,20,10&show=axis,bodyAxes,gimbal&target-q=0.9,0.3,0.2,0.1' for every overlay shown).
  *
  * Pages: bare (./bare, its canvas the size of the app's cube canvas), app (index.html, cube and panel), and
  * app ?embed (the cube alone, in a viewport the size of the app's cube canvas, so it draws the same pixels).
@@ -55,10 +56,11 @@ interface Options {
   embed: boolean;
   profile: boolean;
   ref: string | undefined;
+  fragment: string | undefined;
 }
 
 function parseOptions(argv: readonly string[]): Options {
-  const options: Options = { moves: 40, rounds: 9, loads: 5, embed: true, profile: false, ref: undefined };
+  const options: Options = { moves: 40, rounds: 9, loads: 5, embed: true, profile: false, ref: undefined, fragment: undefined };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i]!;
     const count = (name: 'moves' | 'rounds' | 'loads') => {
@@ -72,8 +74,9 @@ function parseOptions(argv: readonly string[]): Options {
     else if (arg === '--no-embed') options.embed = false;
     else if (arg === '--profile') options.profile = true;
     else if (arg === '--ref' && argv[i + 1]) options.ref = argv[++i];
+    else if (arg === '--fragment' && argv[i + 1]) options.fragment = argv[++i]!.replace(/^#/, '');
     else {
-      throw new Error(`Unknown option ${arg}. Options: --moves N, --rounds N, --loads N, --no-embed, --profile, --ref REF.`);
+      throw new Error(`Unknown option ${arg}. Options: --moves N, --rounds N, --loads N, --no-embed, --profile, --ref REF, --fragment F.`);
     }
   }
   return options;
@@ -364,17 +367,19 @@ export async function main(argv: readonly string[]): Promise<void> {
 
     // The app's cube canvas decides the size the bare page and ?embed draw at.
     const desktop = devices['Desktop Chrome'].viewport;
-    const appKind: PageKind = { name: 'app', url: `${server.origin}app/index.html`, viewport: desktop };
+    const hash = options.fragment ? `#${options.fragment}` : '';
+    const appKind: PageKind = { name: 'app', url: `${server.origin}app/index.html${hash}`, viewport: desktop };
     const probe = await openLive(browser, appKind);
     const { width, height } = probe.box;
     await probe.context.close();
     const cubeViewport = { width: Math.round(width), height: Math.round(height) };
     log(`app cube view: ${fmt(width)} × ${fmt(height)} CSS px in a ${desktop.width} × ${desktop.height} viewport`);
+    if (hash) log(`the app's pages open at ${hash}`);
     const kinds: PageKind[] = [
       { name: 'bare', url: `${server.origin}bare/?width=${width}&height=${height}`, viewport: desktop },
       appKind,
       ...(options.embed
-        ? [{ name: 'app ?embed', url: `${server.origin}app/index.html?embed`, viewport: cubeViewport }]
+        ? [{ name: 'app ?embed', url: `${server.origin}app/index.html?embed${hash}`, viewport: cubeViewport }]
         : []),
     ];
 
