@@ -2,8 +2,8 @@
  * Seeing the motion, not only the end state: "Play" turns the cube from the identity to the current rotation along
  * the shortest path (slerp, constant angular speed), with the axis and the swept angle drawn; "Euler steps" shows
  * the three turns of the current Euler sequence one after another. Animations only change what the view draws,
- * never the store; they can be cancelled (the button again, or Escape) and report start and end. With
- * prefers-reduced-motion they jump to each end state (Euler steps still go step by step).
+ * never the store; they can be cancelled (the button again, or Escape), stop when the rotation changes, and report
+ * start and end. With prefers-reduced-motion they jump to each end state (Euler steps still go step by step).
  */
 
 import { eulerStageAt, eulerStages, quatSlerp, quatToAxisAngle, quatToEulerSequence, IDENTITY_QUAT, type EulerStages, type Quat, type Vec3 } from '../math';
@@ -259,9 +259,11 @@ export function connectMotion(
     },
     { signal },
   );
-  // A new rotation makes the shown stages out of date.
+  // A new rotation (a drag, a key, an Apply, an Undo) makes what is played or stepped through out of date, and the
+  // cube must show it at once.
   const unsubscribers = [
     store.listen(() => {
+      if (playing) stop();
       if (stepping) closeSteps();
     }),
     conventions.listen(() => {
