@@ -10,6 +10,7 @@
  */
 
 import type { Locator, Page } from '@playwright/test';
+import { applyForm, cubeCanvas } from './support/app';
 import { cubeView, expect, readQuaternion, test } from './support/fixtures';
 import {
   button,
@@ -24,7 +25,7 @@ import {
   type Quat,
 } from './support/teaching';
 import { axisAngleOf, axisDifference, conjugate, eulerStage, turnVector } from '../support/motion';
-import { DEG, hamilton, rotationDistance } from '../support/rotation';
+import { DEG, hamilton, quatAbout, rotationDistance } from '../support/rotation';
 
 /** Play lasts this long (src/ui/motion.ts PLAY_MS); one Euler step's turn STEP_MS, a held stage STEP_HOLD_MS. */
 const PLAY_MS = 1500;
@@ -107,6 +108,24 @@ test.describe('Play', () => {
         expect(await storeSnapshot(page)).toEqual(before);
       });
     }
+  });
+  test('a new rotation during Play (an arrow key, an Apply) stops it, and the cube shows the new rotation', async ({ page }) => {
+    await openPaused(page, './#euler=30,20,10');
+    const view = cubeView(page);
+    const play = button(page, 'Play');
+    await play.click();
+    await page.clock.runFor(500);
+    await cubeCanvas(page).focus();
+    await page.keyboard.press('ArrowRight');
+    await expectIdle(page, view);
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    expect(await readQuaternion(view)).toBeSameRotation(hamilton(quatAbout([0, 1, 0], 5), eulerStage('xyz', ANGLES, 3)), 1e-15);
+
+    await play.click();
+    await page.clock.runFor(500);
+    await applyForm(page, 'euler', ['0', '0', '45']);
+    await expectIdle(page, view);
+    expect(await readQuaternion(view)).toBeSameRotation(quatAbout([0, 0, 1], 45), 1e-15);
   });
 });
 
