@@ -16,6 +16,7 @@ import { cubeView, expect, test } from './support/fixtures';
 import { elementHostHtml, serveHostPage } from './support/embedding';
 import { frameCount, installClockAndFrameCounter, letTimePass } from './support/motion';
 import { isViolet, lead, picture, pixel, saturation, type Rgba } from './support/pixels';
+import { hamilton, quatAbout } from '../support/rotation';
 
 const checkbox = (page: Page, name: 'axis' | 'bodyAxes' | 'gimbal') => page.locator(`input[name="show.${name}"]`);
 
@@ -141,11 +142,12 @@ test.describe('the cube’s own axes (show.bodyAxes)', () => {
 
 test.describe('an exercise’s target', () => {
   test('shows as a translucent ghost where it is outside the cube; the cube itself stays solid, untinted', async ({ page }) => {
-    // The target turned 45° about z, the cube at the identity. The ghost (1.08 × the cube) then reaches
-    // 0.54·√2 = 0.764 out along x, past the cube's front face (0.5 out, at 0.341 R): at (−0.45 R, 0) the ghost is seen,
-    // and nothing else (no world axis points that way). The cube's front face at (0.2 R, 0.2 R) is as without target.
-    const c = Math.cos(Math.PI / 8);
-    const s = Math.sin(Math.PI / 8);
+    // The target Ry(−90°)·Rx(45°), the cube at the identity: the ghost's +X face (red) is in front, as a square on its
+    // corner, over the cube's blue +Z. The ghost (1.08 × the cube) then reaches 0.54·√2 = 0.764 out along x, past
+    // the cube's front face (0.5 out, at 0.341 R): at (−0.45 R, 0) the ghost is seen, and nothing else (no world axis
+    // points that way). Where the ghost's red face lies in front of the cube, at (0.2 R, 0.2 R), the cube shows as
+    // without a target.
+    const target = hamilton(quatAbout([0, 1, 0], -90), quatAbout([1, 0, 0], 45));
     const read = async (fragment: string) => {
       await page.goto(`./${fragment}`);
       await expect(cubeView(page)).toHaveAttribute('data-quaternion', '1,0,0,0');
@@ -157,7 +159,7 @@ test.describe('an exercise’s target', () => {
     };
     const without = await read('#q=1,0,0,0');
     await page.goto('about:blank');
-    const withTarget = await read(`#q=1,0,0,0&target-q=${c},0,0,${s}`);
+    const withTarget = await read(`#q=1,0,0,0&target-q=${target.join(',')}`);
     const change = (a: Rgba, b: Rgba) => Math.max(Math.abs(a.r - b.r), Math.abs(a.g - b.g), Math.abs(a.b - b.b));
     expect(change(without.ghost, withTarget.ghost), `beside the cube: ${JSON.stringify(without.ghost)} → ${JSON.stringify(withTarget.ghost)}`).toBeGreaterThan(20);
     expect(saturation(withTarget.ghost), 'the ghost is tinted, not opaque').toBeLessThan(saturation(withTarget.face));
