@@ -1,0 +1,232 @@
+/**
+ * The plots under the timeline, drawn by uPlot (a chart library made for large time series; see the README for the
+ * measurements behind the choice): the quaternion's components (signs made continuous), the Euler angles in the
+ * panel's sequence (unwrapped), the angular speed, all over the same x (the time, or the row). A line marks where the
+ * playback is. Pointer: click or drag seeks; the wheel zooms the time axis about the pointer, Shift+drag pans it,
+ * a double click shows the whole series; the three plots keep the same range.
+ *
+ * uPlot's stylesheet is imported here as a file (Vite puts it in the data chunk's CSS): uPlot injects no <style>,
+ * so the page keeps working under style-src 'self'.
+ */
+
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import type { PlotData } from '../../data';
+import { eulerAngleNames, eulerAxisNames } from '../../text/eulerForm';
+import { element } from '../dom';
+
+export interface Plots {
+  /** Draws `data` over `x` (the time, or the row numbers when the time cannot be played by). */
+  setData(data: PlotData, x: Float64Array, xIsTime: boolean): Promise<void>;
+  /** Where the playback is, on x; null hides the line. */
+  setCursor(x: number | null): void;
+  dispose(): void;
+}
+
+/** The components' colours: x red, y green, z blue as the cube's axes; w and the speed in ink. */
+const INK = '#1d2330';
+const XYZ = ['#c62828', '#2e7d32', '#1f5fbf'] as const;
+const PLOT_HEIGHT = 150;
+
+/** Returns to the event loop (a macrotask) so one chart's drawing is one task: the page never waits long. */
+function yieldTask(): Promise<void> {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
+}
+
+interface Chart {
+  readonly plot: uPlot;
+  readonly cursor: HTMLElement;
+}
+
+interface Curve {
+  readonly label: string;
+  readonly color: string;
+  readonly values: Float64Array;
+}
+
+export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Plots {
+  const controller = new AbortController();
+  const { signal } = controller;
+  let charts: Chart[] = [];
+  let full: { min: number; max: number } = { min: 0, max: 1 };
+  let cursorX: number | null = null;
+  let generation = 0;
+
+  const width = () => Math.max(200, Math.floor(root.clientWidth || 300));
+
+  const placeCursor = (chart: Chart) => {
+    const { plot, cursor } = chart;
+    const min = plot.scales['x']?.min;
+    const max = plot.scales['x']?.max;
+    if (cursorX === null || min === undefined || max === undefined || cursorX < min || cursorX > max) {
+      cursor.hidden = true;
+      return;
+    }
+    cursor.hidden = false;
+    cursor.style.transform = `translateX(${plot.valToPos(cursorX, 'x')}px)`;
+  };
+
+  const setRange = (min: number, max: number) => {
+    const span = full.max - full.min;
+    let lo = min;
+    let hi = max;
+    if (hi - lo >= span) {
+      lo = full.min;
+      hi = full.max;
+    } else {
+      if (lo < full.min) [lo, hi] = [full.min, full.min + (hi - lo)];
+      if (hi > full.max) [lo, hi] = [full.max - (hi - lo), full.max];
+    }
+    for (const chart of charts) {
+      chart.plot.setScale('x', { min: lo, max: hi });
+      placeCursor(chart);
+    }
+  };
+
+  const interact = (chart: Chart) => {
+    const over = chart.plot.over;
+    const valueAt = (event: PointerEvent | WheelEvent | MouseEvent) => chart.plot.posToVal(event.clientX - over.getBoundingClientRect().left, 'x');
+    let drag: { pan: boolean; startPx: number; min: number; max: number } | null = null;
+    over.addEventListener('pointerdown', (event) => {
+      if (event.button !== 0) return;
+      const x = chart.plot.scales['x']!;
+      drag = { pan: event.shiftKey, startPx: event.clientX, min: x.min!, max: x.max! };
+      over.setPointerCapture(event.pointerId);
+      if (!drag.pan) onSeek(valueAt(event));
+    }, { signal });
+    over.addEventListener('pointermove', (event) => {
+      if (!drag) return;
+      if (drag.pan) {
+        const perPx = (drag.max - drag.min) / Math.max(1, over.clientWidth);
+        const shift = (drag.startPx - event.clientX) * perPx;
+        setRange(drag.min + shift, drag.max + shift);
+      } else {
+        onSeek(valueAt(event));
+      }
+    }, { signal });
+    const end = () => (drag = null);
+    over.addEventListener('pointerup', end, { signal });
+    over.addEventListener('pointercancel', end, { signal });
+    over.addEventListener('wheel', (event) => {
+      event.preventDefault();
+      const x = chart.plot.scales['x']!;
+      const at = valueAt(event);
+      const factor = event.deltaY < 0 ? 0.8 : 1.25;
+      const min = at - (at - x.min!) * factor;
+      const max = at + (x.max! - at) * factor;
+      // Not closer than a few rows' width.
+      if (max - min < (full.max - full.min) * 1e-7) return;
+      setRange(min, max);
+    }, { signal, passive: false });
+    over.addEventListener('dblclick', () => setRange(full.min, full.max), { signal });
+  };
+
+  const makeChart = (title: string, curves: readonly Curve[], x: Float64Array, xLabel: string, yLabel: string): Chart => {
+    const figure = element('figure', { class: 'plot' });
+    const legend = element(
+      'figcaption',
+      { class: 'plot-caption' },
+      element('span', { class: 'plot-title' }, title),
+      ...curves.map((c) => {
+        const swatch = element('span', { class: 'plot-swatch' });
+        swatch.style.backgroundColor = c.color;
+        return element('span', { class: 'plot-key' }, swatch, c.label);
+      }),
+    );
+    const holder = element('div', { class: 'plot-canvas' });
+    figure.append(legend, holder);
+    root.append(figure);
+    const plot = new uPlot(
+      {
+        width: width(),
+        height: PLOT_HEIGHT,
+        legend: { show: false },
+        cursor: { show: false, drag: { x: false, y: false, setScale: false } },
+        scales: { x: { time: false } },
+        series: [{ label: xLabel }, ...curves.map((c) => ({ label: c.label, stroke: c.color, width: 1, spanGaps: false, points: { show: false } }))],
+        axes: [
+          { label: xLabel, labelSize: 18, size: 36, stroke: INK },
+          { label: yLabel, labelSize: 18, size: 56, stroke: INK },
+        ],
+      },
+      [x, ...curves.map((c) => c.values)],
+      holder,
+    );
+    const cursor = element('div', { class: 'plot-cursor' });
+    cursor.hidden = true;
+    plot.over.append(cursor);
+    const chart = { plot, cursor };
+    interact(chart);
+    placeCursor(chart);
+    return chart;
+  };
+
+  const clear = () => {
+    for (const chart of charts) chart.plot.destroy();
+    charts = [];
+    root.replaceChildren();
+  };
+
+  const observer = new ResizeObserver(() => {
+    const w = width();
+    for (const chart of charts) {
+      if (chart.plot.width !== w) chart.plot.setSize({ width: w, height: PLOT_HEIGHT });
+      placeCursor(chart);
+    }
+  });
+  observer.observe(root);
+
+  return {
+    async setData(data, x, xIsTime) {
+      const mine = ++generation;
+      clear();
+      if (x.length === 0) return;
+      full = { min: x[0]!, max: x[x.length - 1]! };
+      if (!(full.max > full.min)) full = { min: full.min - 0.5, max: full.min + 0.5 };
+      const unit = data.units === 'deg' ? '°' : 'rad';
+      const xLabel = xIsTime ? 'time' : 'row';
+      const names = eulerAngleNames(data.sequence);
+      const axes = eulerAxisNames(data.sequence);
+      const specs: [string, Curve[], string][] = [
+        [
+          'Quaternion (signs made continuous)',
+          ['w', 'x', 'y', 'z'].map((label, i) => ({ label, color: i === 0 ? INK : XYZ[i - 1]!, values: data.quaternion[i]! })),
+          'component',
+        ],
+        [
+          `Euler angles ${data.sequence} (${unit}, unwrapped)`,
+          [0, 1, 2].map((i) => ({ label: `${names[i]} about ${axes[i]}`, color: XYZ[i]!, values: data.euler[i]! })),
+          unit,
+        ],
+        [
+          'Angular speed',
+          [{ label: `${unit} per ${xIsTime ? 'unit of time' : 'row'}`, color: INK, values: data.speed }],
+          `${unit}/${xIsTime ? 's' : 'row'}`,
+        ],
+      ];
+      for (const [title, curves, yLabel] of specs) {
+        // One chart per task; a newer setData (or dispose) stops this one.
+        await yieldTask();
+        if (mine !== generation) return;
+        charts.push(makeChart(title, curves, x, xLabel, yLabel));
+      }
+    },
+    setCursor(x) {
+      cursorX = x;
+      for (const chart of charts) placeCursor(chart);
+    },
+    dispose() {
+      generation++;
+      observer.disconnect();
+      controller.abort();
+      clear();
+    },
+  };
+}
