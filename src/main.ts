@@ -8,6 +8,8 @@ import { createHistory, mountArcball } from './app';
 import { createConventionsStore, createRotationStore } from './store';
 import { parseFormList, type FormId } from './text/forms';
 import { connectConventionsMemory, localStorageIfAllowed } from './ui/conventionsMemory';
+import { connectDataEntry } from './ui/data/entry';
+import { createRowLink, rowLinkExtension } from './ui/data/rowLink';
 import { connectExerciseLink, createExerciseStore, exerciseLinkExtension } from './ui/exercise';
 import { connectCopyLink, connectFullViewLink, connectUrlState } from './ui/share';
 import { createShowStore, showLinkExtension } from './ui/showOptions';
@@ -27,7 +29,8 @@ const rotation = createRotationStore();
 const conventions = createConventionsStore();
 const show = createShowStore();
 const exercise = createExerciseStore();
-const extensions = [showLinkExtension(show), exerciseLinkExtension(exercise, conventions)];
+const rowLink = createRowLink();
+const extensions = [showLinkExtension(show), exerciseLinkExtension(exercise, conventions), rowLinkExtension(rowLink)];
 const notice = byId('link-notice');
 // Only the full app remembers: an embedded view must not change the app's defaults on that site.
 if (!embed) connectConventionsMemory(conventions, localStorageIfAllowed());
@@ -82,5 +85,10 @@ if (embed) {
     },
     rotation,
     conventions,
+  );
+  // The data feature (a separate chunk) loads when the Data section is opened or a file is dropped on the page.
+  connectDataEntry(
+    { details: byId<HTMLDetailsElement>('data-fold'), root: byId('data'), timelineRoot: byId('timeline'), viewRoot: byId('view'), dropTarget: document },
+    { rotation, conventions, history, rowLink },
   );
 }
