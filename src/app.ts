@@ -62,7 +62,9 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
   disposers.push(announcements.dispose);
   if (options.panelRoot) {
     const hidden = new Set(stores.exercise.get().hiddenForms);
-    const forms = (options.forms ?? FORMS.map((f) => f.id)).filter((id) => !hidden.has(id));
+    // Always in the panel's own order (euler, axisAngle, quat, rotvec, matrix), whatever order they were named in.
+    const chosen = new Set(options.forms ?? FORMS.map((f) => f.id));
+    const forms = FORMS.map((f) => f.id).filter((id) => chosen.has(id) && !hidden.has(id));
     disposers.push(
       connectPanel(options.panelRoot, store, conventions, {
         readonly,
