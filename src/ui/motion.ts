@@ -155,6 +155,11 @@ export function connectMotion(
     );
   };
   controls.play.addEventListener('click', () => (playing ? stop() : startPlay()), { signal });
+  // At the identity there is no motion to play.
+  const enablePlay = () => {
+    const q = store.get();
+    controls.play.disabled = q[0] === 1 && q[1] === 0 && q[2] === 0 && q[3] === 0;
+  };
 
   // --- Euler steps -------------------------------------------------------------------------------------------
   const describeStep = (s: { stages: EulerStages; stage: number }) => {
@@ -265,12 +270,14 @@ export function connectMotion(
     store.listen(() => {
       if (playing) stop();
       if (stepping) closeSteps();
+      enablePlay();
     }),
     conventions.listen(() => {
       if (stepping) openSteps();
     }),
   ];
 
+  enablePlay();
   return () => {
     clearTimeout(holdTimer);
     unsubscribers.forEach((unsubscribe) => unsubscribe());

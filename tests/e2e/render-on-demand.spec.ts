@@ -109,6 +109,7 @@ test.describe('drawing on demand after the teaching tools (issue 10)', () => {
   };
 
   test('after Play, Euler steps, a Turn, an Undo and a target match, an idle page draws no frame', async ({ page }) => {
+    test.slow(); // many steps in one page; SwiftShader on a loaded machine
     await page.clock.install({ time: 0 });
     await page.clock.pauseAt(1_000);
     // Init scripts run in the order they were added: count again, on top of the clock's requestAnimationFrame.
