@@ -33,7 +33,7 @@ test.describe('loading a file of rotations', () => {
   test('pasted text with "Load", and a file dropped on the page', async ({ page }) => {
     await openData(page);
     await dataRegion(page).locator('textarea[name="data.text"]').fill(IMU_CSV);
-    await dataRegion(page).getByRole('button', { name: 'Load' }).click();
+    await dataRegion(page).getByRole('button', { name: 'Load', exact: true }).click();
     await expect(dataSummary(page)).toHaveText('4 rows read, 0 refused.');
 
     const transfer = await page.evaluateHandle((text) => {
@@ -99,7 +99,7 @@ test.describe('loading a file of rotations', () => {
   test('text that is not a table: the reason, and nothing else changes', async ({ page }) => {
     await openData(page);
     await dataRegion(page).locator('textarea[name="data.text"]').fill('# only a comment\n\n');
-    await dataRegion(page).getByRole('button', { name: 'Load' }).click();
+    await dataRegion(page).getByRole('button', { name: 'Load', exact: true }).click();
     await expect(dataRegion(page).getByRole('alert')).toHaveText(/no rows of numbers/);
     await expect(timelineRegion(page)).toBeHidden();
     await expect(cubeView(page)).not.toHaveAttribute('data-row');

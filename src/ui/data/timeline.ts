@@ -238,10 +238,13 @@ export function connectTimeline(root: HTMLElement, viewRoot: HTMLElement, stores
       offNote.hidden = false;
     }),
     rowLink.requested.listen((row) => {
-      if (row !== null && series && row < series.rowCount) {
+      if (row === null || !series || row >= series.rowCount) return;
+      // After the rest of the link (its rotation) is applied: the row's rotation wins.
+      queueMicrotask(() => {
+        if (rowLink.requested.get() !== row || !series || row >= series.rowCount) return;
         seekRow(row);
         rowLink.requested.set(null);
-      }
+      });
     }),
   ];
 
