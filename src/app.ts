@@ -108,7 +108,6 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
       keyRoot: options.keyRoot,
       readonly,
       announce: announcer.announce,
-      onActivity: () => {},
       ...(options.onTargetMatch ? { onTargetMatch: options.onTargetMatch } : {}),
     }),
   );

@@ -30,7 +30,8 @@ const conventions = createConventionsStore();
 const show = createShowStore();
 const exercise = createExerciseStore();
 const rowLink = createRowLink();
-const extensions = [showLinkExtension(show), exerciseLinkExtension(exercise, conventions), rowLinkExtension(rowLink)];
+const showLink = showLinkExtension(show);
+const extensions = [showLink, exerciseLinkExtension(exercise, conventions), rowLinkExtension(rowLink)];
 const notice = byId('link-notice');
 // Only the full app remembers: an embedded view must not change the app's defaults on that site.
 if (!embed) connectConventionsMemory(conventions, localStorageIfAllowed());
@@ -85,6 +86,7 @@ if (embed) {
     },
     rotation,
     conventions,
+    { exercise, extra: () => showLink.write() },
   );
   // The data feature (a separate chunk) loads when the Data section is opened or a file is dropped on the page.
   connectDataEntry(

@@ -176,7 +176,20 @@ export interface ExerciseLinkParts {
  * "Make exercise link": copies a link to this page whose target is the current rotation, whose start is the identity
  * (or the rotation "Set start" kept), in exercise mode, with the current settings.
  */
-export function connectExerciseLink(parts: ExerciseLinkParts, store: RotationStore, conventions: ConventionsStore): () => void {
+export function connectExerciseLink(
+  parts: ExerciseLinkParts,
+  store: RotationStore,
+  conventions: ConventionsStore,
+  {
+    exercise,
+    extra = () => [],
+  }: {
+    /** The exercise now, whose tolerance and hidden forms the new link keeps. */
+    readonly exercise?: Store<Exercise>;
+    /** Other parameters the link should carry (what is shown). */
+    readonly extra?: () => (readonly [string, string])[];
+  } = {},
+): () => void {
   const controller = new AbortController();
   let start: Quat = IDENTITY_QUAT;
   parts.setStart.addEventListener(
@@ -191,9 +204,16 @@ export function connectExerciseLink(parts: ExerciseLinkParts, store: RotationSto
     'click',
     () => {
       const url = new URL(location.href);
-      url.search = '';
+      // The query (?forms=…) stays: the student sees the forms the teacher chose.
       const c = conventions.get();
-      url.hash = formatLink(start, c, [['target-q', writeRotationText('quat', store.get(), c)], ['exercise', '']]);
+      const current = exercise?.get();
+      url.hash = formatLink(start, c, [
+        ...extra(),
+        ['target-q', writeRotationText('quat', store.get(), c)],
+        ...(current && current.toleranceDeg !== DEFAULT_TOLERANCE_DEG ? [['tol', formatExact(current.toleranceDeg)] as const] : []),
+        ['exercise', ''],
+        ...(current && current.hiddenForms.length > 0 ? [['hide', current.hiddenForms.join(',')] as const] : []),
+      ]);
       void copyText(url.href, 'The exercise link', parts, 'Exercise link copied: it asks for this rotation, starting from the start rotation.');
     },
     { signal: controller.signal },

@@ -35,7 +35,8 @@ export interface TeachingOptions {
   readonly keyRoot: Document | ShadowRoot;
   readonly readonly: boolean;
   readonly announce: (text: string) => void;
-  readonly onActivity: (active: boolean) => void;
+  /** Told when an animation starts and ends. */
+  readonly onActivity?: (active: boolean) => void;
   readonly onTargetMatch?: () => void;
 }
 
@@ -78,7 +79,10 @@ export function connectTeaching(
     root.replaceChildren(element('div', { class: 'tools', role: 'group', 'aria-label': 'Motion and history' }, buttons, motion.stepper, showRoot), exerciseRoot);
     if (!options.readonly) disposers.push(connectHistoryControls(historyButtons, history, options.keyRoot));
     disposers.push(
-      connectMotion(motion, rotation, conventions, view, { keyRoot: options.keyRoot, onActivity: options.onActivity }),
+      connectMotion(motion, rotation, conventions, view, {
+        keyRoot: options.keyRoot,
+        ...(options.onActivity ? { onActivity: options.onActivity } : {}),
+      }),
       connectShowCheckboxes(showRoot, show),
       connectExerciseStatus(exerciseRoot, rotation, exercise, {
         viewRoot: options.viewRoot,

@@ -131,3 +131,18 @@ test('without a clipboard, Make exercise link shows the link selected in a field
   await expect(page.getByText('Turn the cube to match the ghost cube (the target).')).toBeVisible();
   await expect.poll(async () => Number(await cubeView(page).getAttribute('data-target-distance'))).toBeCloseTo(rotationAngle([1, 0, 0, 0], target) / DEG, 9);
 });
+
+test('the exercise link keeps what the teacher shows (&show=), the tolerance, the hidden forms and ?forms=', async ({ page, context, baseURL }) => {
+  await allowClipboard(context, baseURL);
+  await openPaused(page, './?forms=euler,quat#euler=30,20,10&show=axis&tol=5&target-euler=1,2,3&hide=euler');
+  await expect(page.getByRole('form', { name: 'Euler angles' })).toHaveCount(0); // hidden by hide=euler
+  await expect(panelForm(page, 'quat')).toBeVisible();
+  await button(page, 'Make exercise link').click();
+  await expect(page.getByRole('status').filter({ hasText: /^Exercise link copied/ })).toBeVisible();
+  const link = await readClipboard(page);
+  expect(new URL(link).search).toBe('?forms=euler,quat');
+  expect(fragment(link).map(([key]) => key)).toEqual(['q', 'show', 'target-q', 'tol', 'exercise', 'hide']);
+  expect(Object.fromEntries(fragment(link))).toMatchObject({ q: '1,0,0,0', show: 'axis', tol: '5', hide: 'euler' });
+  // Its target is the rotation on the page when it was made (Euler 30, 20, 10), not the old target.
+  expect(fragment(link)[2]![1].split(',').map(Number)).toEqual(await readQuaternion(cubeView(page)));
+});

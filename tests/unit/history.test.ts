@@ -48,6 +48,21 @@ describe('steps', () => {
     expect(angleOf(store.get())).toBe(40);
   });
 
+  it('an undo inside an open step (Ctrl+Z during a key burst) makes the changes after it a new step', () => {
+    const store = createRotationStore();
+    const history = createHistory(store);
+    history.begin();
+    store.set(turn(5));
+    store.set(turn(10));
+    history.undo();
+    expect(angleOf(store.get())).toBe(0);
+    store.set(turn(15));
+    history.end();
+    expect(history.state.get()).toEqual({ canUndo: true, canRedo: false });
+    history.undo();
+    expect(angleOf(store.get())).toBe(0);
+  });
+
   it('a begin()/end() with no change adds no step', () => {
     const store = createRotationStore();
     const history = createHistory(store);
