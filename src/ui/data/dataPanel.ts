@@ -262,7 +262,9 @@ export function connectDataPanel(
     } catch (error) {
       if (disposed) return undefined;
       if (error instanceof DataJobCancelled) {
-        if (cancelledByUser) summary.textContent = `${what}: cancelled.${loaded ? ' The data read before is kept.' : ''}`;
+        if (cancelledByUser) {
+          summary.textContent = `${what}: cancelled.${loaded ? ` Still showing the data read before: ${loaded.message.summaryText}` : ''}`;
+        }
         return undefined;
       }
       if (error instanceof RangeError) {

@@ -14,6 +14,7 @@ import 'uplot/dist/uPlot.min.css';
 import type { PlotData } from '../../data';
 import { eulerAngleNames, eulerAxisNames } from '../../text/eulerForm';
 import { element } from '../dom';
+import { decimate } from './decimate';
 
 export interface Plots {
   /** Draws `data` over `x` (the time, or the row numbers when the time cannot be played by). */
@@ -43,6 +44,9 @@ function yieldTask(): Promise<void> {
 interface Chart {
   readonly plot: uPlot;
   readonly cursor: HTMLElement;
+  /** The whole series; the plot gets only what its width shows of the range in view (see ./decimate.ts). */
+  readonly x: Float64Array;
+  readonly curves: readonly Float64Array[];
 }
 
 interface Curve {
@@ -51,11 +55,29 @@ interface Curve {
   readonly values: Float64Array;
 }
 
+/** The smallest and largest value of the curves (NaN left out), 5 % wider; [−1, 1] when there is none. */
+function padded(curves: readonly Float64Array[]): [number, number] {
+  let min = Infinity;
+  let max = -Infinity;
+  for (const curve of curves) {
+    for (let i = 0; i < curve.length; i++) {
+      const v = curve[i]!;
+      if (v < min) min = v;
+      if (v > max) max = v;
+    }
+  }
+  if (!(min <= max)) return [-1, 1];
+  const pad = max > min ? (max - min) * 0.05 : Math.max(1, Math.abs(max)) * 0.05;
+  return [min - pad, max + pad];
+}
+
 export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Plots {
   const controller = new AbortController();
   const { signal } = controller;
   let charts: Chart[] = [];
   let full: { min: number; max: number } = { min: 0, max: 1 };
+  /** The x range in view (every plot's). */
+  let view: { min: number; max: number } = { min: 0, max: 1 };
   let cursorX: number | null = null;
   let generation = 0;
 
@@ -84,10 +106,15 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
       if (lo < full.min) [lo, hi] = [full.min, full.min + (hi - lo)];
       if (hi > full.max) [lo, hi] = [full.max - (hi - lo), full.max];
     }
-    for (const chart of charts) {
-      chart.plot.setScale('x', { min: lo, max: hi });
-      placeCursor(chart);
-    }
+    view = { min: lo, max: hi };
+    for (const chart of charts) render(chart);
+  };
+
+  /** Gives the plot the rows its width shows of the range in view, and moves the cursor line. */
+  const render = (chart: Chart) => {
+    const d = decimate(chart.x, chart.curves, view.min, view.max, chart.plot.over.clientWidth || width());
+    chart.plot.setData([d.x, ...d.curves]);
+    placeCursor(chart);
   };
 
   const interact = (chart: Chart) => {
@@ -128,7 +155,7 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
     over.addEventListener('dblclick', () => setRange(full.min, full.max), { signal });
   };
 
-  const makeChart = (title: string, curves: readonly Curve[], x: Float64Array, xLabel: string, yLabel: string): Chart => {
+  const makeChart = (title: string, curves: readonly Curve[], x: Float64Array, xLabel: string, yLabel: string, yRange: [number, number]): Chart => {
     const figure = element('figure', { class: 'plot' });
     const legend = element(
       'figcaption',
@@ -149,22 +176,23 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
         height: PLOT_HEIGHT,
         legend: { show: false },
         cursor: { show: false, drag: { x: false, y: false, setScale: false } },
-        scales: { x: { time: false } },
+        // x: the range in view; y: the whole series' range, so it stays put while panning and zooming.
+        scales: { x: { time: false, range: () => [view.min, view.max] }, y: { range: () => yRange } },
         series: [{ label: xLabel }, ...curves.map((c) => ({ label: c.label, stroke: c.color, width: 1, spanGaps: false, points: { show: false } }))],
         axes: [
           { label: xLabel, labelSize: 18, size: 36, stroke: INK },
           { label: yLabel, labelSize: 18, size: 56, stroke: INK },
         ],
       },
-      [x, ...curves.map((c) => c.values)],
+      [new Float64Array(0), ...curves.map(() => new Float64Array(0))],
       holder,
     );
     const cursor = element('div', { class: 'plot-cursor' });
     cursor.hidden = true;
     plot.over.append(cursor);
-    const chart = { plot, cursor };
+    const chart = { plot, cursor, x, curves: curves.map((c) => c.values) };
     interact(chart);
-    placeCursor(chart);
+    render(chart);
     return chart;
   };
 
@@ -177,8 +205,9 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
   const observer = new ResizeObserver(() => {
     const w = width();
     for (const chart of charts) {
-      if (chart.plot.width !== w) chart.plot.setSize({ width: w, height: PLOT_HEIGHT });
-      placeCursor(chart);
+      if (chart.plot.width === w) continue;
+      chart.plot.setSize({ width: w, height: PLOT_HEIGHT });
+      render(chart);
     }
   });
   observer.observe(root);
@@ -190,32 +219,36 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
       if (x.length === 0) return;
       full = { min: x[0]!, max: x[x.length - 1]! };
       if (!(full.max > full.min)) full = { min: full.min - 0.5, max: full.min + 0.5 };
+      view = { ...full };
       const unit = data.units === 'deg' ? '°' : 'rad';
       const xLabel = xIsTime ? 'time' : 'row';
       const names = eulerAngleNames(data.sequence);
       const axes = eulerAxisNames(data.sequence);
-      const specs: [string, Curve[], string][] = [
+      const specs: [string, Curve[], string, [number, number]][] = [
         [
           'Quaternion (signs made continuous)',
           ['w', 'x', 'y', 'z'].map((label, i) => ({ label, color: i === 0 ? INK : XYZ[i - 1]!, values: data.quaternion[i]! })),
           'component',
+          [-1.05, 1.05],
         ],
         [
           `Euler angles ${data.sequence} (${unit}, unwrapped)`,
           [0, 1, 2].map((i) => ({ label: `${names[i]} about ${axes[i]}`, color: XYZ[i]!, values: data.euler[i]! })),
           unit,
+          padded(data.euler),
         ],
         [
           'Angular speed',
           [{ label: `${unit} per ${xIsTime ? 'unit of time' : 'row'}`, color: INK, values: data.speed }],
           `${unit}/${xIsTime ? 's' : 'row'}`,
+          padded([data.speed]),
         ],
       ];
-      for (const [title, curves, yLabel] of specs) {
+      for (const [title, curves, yLabel, yRange] of specs) {
         // One chart per task; a newer setData (or dispose) stops this one.
         await yieldTask();
         if (mine !== generation) return;
-        charts.push(makeChart(title, curves, x, xLabel, yLabel));
+        charts.push(makeChart(title, curves, x, xLabel, yLabel, yRange));
       }
     },
     setCursor(x) {

@@ -37,3 +37,10 @@ export async function chooseFile(page: Page, name: string, text: string): Promis
 export function refusedRows(page: Page): Locator {
   return dataRegion(page).getByRole('list', { name: 'Refused rows' }).getByRole('listitem');
 }
+
+/** The same with a file on disk (large files: the browser reads it itself, nothing is copied through the page). */
+export async function chooseFileOnDisk(page: Page, path: string): Promise<void> {
+  const chooser = page.waitForEvent('filechooser');
+  await page.locator('input[name="data.file"]').click();
+  await (await chooser).setFiles(path);
+}
