@@ -38,8 +38,9 @@ export default defineConfig({
   // The app built from the current sources, then served as a course site would serve it. Never an older build or a
   // server already running: the run always tests what is in the working tree.
   webServer: {
-    // --bypass-lock: Vite refuses a second preview of the same project, even of another build folder.
-    command: `npm run build:app && npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
+    // As `npm run build:app`, then preview. --bypass-lock: Vite refuses a second build or preview of the same project at
+    // once, even into another build folder (parallel runs each have their own $ARCBALL_OUT_DIR).
+    command: `npx vite build --bypass-lock && npx vite build --mode element --bypass-lock && npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 180_000,

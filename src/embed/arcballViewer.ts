@@ -293,6 +293,8 @@ export class ArcballViewer extends HTMLElement {
       const { rotation } = readRotationText(ROTATION_ATTRIBUTES[name], value, this.#conventions.get(), `The ${name} attribute`);
       this.#store.set(rotation);
       this.#start = this.#store.get();
+      // This attribute now gives the rotation: what was said about the others is out of date.
+      for (const other of Object.keys(ROTATION_ATTRIBUTES)) this.#problems.delete(other);
       this.#setProblem(name, undefined);
     } catch (error) {
       if (!(error instanceof RangeError)) throw error;

@@ -99,7 +99,10 @@ function notes(q: Parameters<Form['show']>[0], c: Conventions): FormNote[] {
     const { sign, value } = gimbalLockCombination(c.eulerSequence, solutions[0]);
     const { proper } = describeEulerSequence(c.eulerSequence);
     const combination = `${names[0]} ${sign > 0 ? '+' : '−'} ${names[2]}`;
-    const at = proper ? (Math.cos(middle) > 0 ? '0°' : '180°') : Math.sin(middle) > 0 ? '+90°' : '−90°';
+    const deg = c.units === 'deg';
+    const at = proper
+      ? Math.cos(middle) > 0 ? (deg ? '0°' : '0 rad') : deg ? '180°' : 'π rad'
+      : Math.sin(middle) > 0 ? (deg ? '+90°' : '+π/2 rad') : deg ? '−90°' : '−π/2 rad';
     result.push({
       id: 'gimbal-lock',
       text:

@@ -72,13 +72,14 @@ export function parseNumberList(text: string, count: number, what: string): numb
   return parts.map((part, i) => parseNumber(part, `${what}, number ${i + 1},`));
 }
 
-// A number not glued to a word or another number: "r11" and "3x3" give none; a C/C# float suffix (0.5f) is allowed.
-const NUMBER_IN_TEXT = /(?<![\w.])[+\-\u2212]?(?:\d+\.?\d*|\.\d+)(?:e[+\-\u2212]?\d+)?(?:[fd](?![\w.]))?(?![\w.])/giu;
+// A number not glued to a word or another number: "r11", "3x3" and "3D" give none; a C#/C float suffix (0.5f, as Unity
+// code has it) is allowed.
+const NUMBER_IN_TEXT = /(?<![\w.])[+\-\u2212]?(?:\d+\.?\d*|\.\d+)(?:e[+\-\u2212]?\d+)?(?:f(?![\w.]))?(?![\w.])/giu;
 
 /**
  * The numbers in pasted text, in reading order, as the text of each: "1, 0, 0, 0", "[[1, 0, 0], [0, 1, 0], …]"
  * (NumPy), "[1 0 0; 0 1 0; 0 0 1]" (MATLAB), tab- or line-separated columns, "w=1 x=0 …".
  */
 export function findNumbers(text: string): string[] {
-  return [...text.matchAll(NUMBER_IN_TEXT)].map((m) => m[0].replace(/[fd]$/i, ''));
+  return [...text.matchAll(NUMBER_IN_TEXT)].map((m) => m[0].replace(/f$/i, ''));
 }

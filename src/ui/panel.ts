@@ -46,6 +46,8 @@ interface FormView {
   dirty: boolean;
   /** The rotation the fields were last set from. */
   shownFor: Quat | undefined;
+  /** The conventions they were last set in. */
+  shownIn: Conventions | undefined;
   /** The rotation the status message is about; the message goes when the rotation changes. */
   statusFor: Quat | undefined;
 }
@@ -171,6 +173,7 @@ export function connectPanel(
       hasError: false,
       dirty: false,
       shownFor: undefined,
+      shownIn: undefined,
       statusFor: undefined,
     };
     copy.addEventListener(
@@ -267,6 +270,7 @@ export function connectPanel(
     if (!keepsTyping(view, q)) {
       view.dirty = false;
       view.shownFor = q;
+      view.shownIn = c;
       const texts = showText(view.form, q, c);
       view.form.fields(c).forEach((field, i) => {
         const { input } = view.rows.get(field.name)!;
@@ -334,8 +338,11 @@ export function connectPanel(
         const c = conventions.get();
         const fields = view.form.fields(c);
         const texts = fields.map((f) => view.rows.get(f.name)!.input.value);
-        // Exactly what is shown for the current rotation: that rotation, bit for bit (the 6 decimals shown are not).
-        if (texts.every((text, i) => text === view.displayed.get(fields[i]!.name))) {
+        // Exactly what is shown for the current rotation in the current conventions: that rotation, bit for bit (the
+        // 6 decimals shown are not). Only if the fields were last set from it: a form kept while another change
+        // overtook it shows an older rotation's text.
+        const shownNow = view.shownFor === store.get() && view.shownIn === c;
+        if (shownNow && texts.every((text, i) => text === view.displayed.get(fields[i]!.name))) {
           clearError(view);
           view.dirty = false;
           return;

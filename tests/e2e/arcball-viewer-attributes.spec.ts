@@ -111,6 +111,17 @@ test('euler and quaternion both in the HTML: a notice says which one wins; one c
   await expect(notice(page, 'both')).toHaveCount(0);
 });
 
+test('a bad rotation attribute, then another rotation attribute that is good: the rotation follows and the old notice goes', async ({ page }) => {
+  await openHost(page, `<arcball-viewer id="a" euler="0,0,90"></arcball-viewer>`);
+  await expectRotation(page, 'a', Z90);
+  await page.evaluate(() => document.getElementById('a')!.setAttribute('quaternion', '0,0,0,0'));
+  await expect(notice(page, 'a')).toContainText('quaternion="0,0,0,0"');
+  await expectRotation(page, 'a', Z90);
+  await page.evaluate(() => document.getElementById('a')!.setAttribute('euler', '0,90,0'));
+  await expectRotation(page, 'a', quatAbout([0, 1, 0], 90));
+  await expect(notice(page, 'a')).toHaveCount(0);
+});
+
 test('axis-angle="x,y,z,angleDeg", rotvec and matrix set the rotation, as the link does, and later changes too', async ({ page }) => {
   await openHost(
     page,

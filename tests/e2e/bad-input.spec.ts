@@ -332,6 +332,21 @@ test.describe('a matrix further off than its digits explain: "Use nearest rotati
   });
 });
 
+test('text retyped exactly as an older rotation showed it, after another change overtook the form, is applied', async ({ page }) => {
+  await openApp(page);
+  await applyForm(page, 'euler', ['30', '20', '10']);
+  await expect(field(page, 'euler.phi')).toHaveValue('30');
+  // Typing in the Euler form; meanwhile a link gives another rotation (the form being edited is left alone).
+  await field(page, 'euler.phi').fill('31');
+  await page.evaluate(() => (location.hash = '#euler=0,0,90'));
+  await expectRotation(page, quatAbout([0, 0, 1], 90), 1e-15);
+  await expect(field(page, 'euler.phi')).toHaveValue('31');
+  // Back to what the form showed for the old rotation, and Enter: that is a real change now, not "unchanged".
+  await field(page, 'euler.phi').fill('30');
+  await field(page, 'euler.phi').press('Enter');
+  await expectRotation(page, hamilton(quatAbout([0, 0, 1], 10), hamilton(quatAbout([0, 1, 0], 20), quatAbout([1, 0, 0], 30))), 1e-15);
+});
+
 test.describe('a mirror is refused as a reflection, with no nearest rotation to offer', () => {
   for (const { title, typed } of [
     { title: 'diag(1, 1, −1)', typed: ['1', '0', '0', '0', '1', '0', '0', '0', '-1'] },

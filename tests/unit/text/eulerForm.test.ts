@@ -274,7 +274,7 @@ interface LockNote {
 
 function parseLockNote(text: string): LockNote {
   const match =
-    /^Gimbal lock: (.) = (\+90°|−90°|0°|180°) \(to within 1e-9 rad\), so the first and third turns are about the same axis and only (.) ([+−]) (.) = (\S+?)(°| rad) is determined\. It is shown with (.) = (\S+?)(°| rad); any \8 with \5 to match is the same rotation\.$/.exec(
+    /^Gimbal lock: (.) = (\+90°|−90°|0°|180°|\+π\/2 rad|−π\/2 rad|0 rad|π rad) \(to within 1e-9 rad\), so the first and third turns are about the same axis and only (.) ([+−]) (.) = (\S+?)(°| rad) is determined\. It is shown with (.) = (\S+?)(°| rad); any \8 with \5 to match is the same rotation\.$/.exec(
       text,
     );
   if (!match) throw new Error(`not a gimbal-lock note: ${text}`);
@@ -368,7 +368,9 @@ describe('the gimbal-lock note', () => {
           expect(note, `${sequence} at β = ${beta + d}`).toBeDefined();
           const parsed = parseLockNote(note!.text);
           expect(parsed.middleName).toBe(names[1]);
-          expect(parsed.at).toBe(isProper(sequence) ? (beta === 0 ? '0°' : '180°') : beta > 0 ? '+90°' : '−90°');
+          // In the panel's own unit.
+          const lockAt = isProper(sequence) ? (beta === 0 ? ['0°', '0 rad'] : ['180°', 'π rad']) : beta > 0 ? ['+90°', '+π/2 rad'] : ['−90°', '−π/2 rad'];
+          expect(parsed.at).toBe(units === 'deg' ? lockAt[0] : lockAt[1]);
           expect(parsed.combination).toEqual([names[0], sign === 1 ? '+' : '−', names[2]]);
           expect(parsed.unit).toBe(units === 'deg' ? '°' : ' rad');
           expect(angleGap((parsed.value * unit) / DEG, (a + sign * g) / DEG)).toBeLessThanOrEqual(1e-4);

@@ -72,6 +72,7 @@ describe('findNumbers', () => {
     ['r11', 'a field name'],
     ['matrix.r12', 'an input name'],
     ['3x3', 'glued to a word'],
+    ['a 3D rotation', 'a number glued to a letter (not a C double suffix)'],
     ['x1y2', 'inside a word'],
     ['1.2.3', 'a version number'],
     ['NaN Infinity -Infinity', 'words'],
