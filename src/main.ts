@@ -90,7 +90,7 @@ if (embed) {
   );
   // The data feature (a separate chunk) loads when the Data section is opened or a file is dropped on the page.
   connectDataEntry(
-    { details: byId<HTMLDetailsElement>('data-fold'), root: byId('data'), timelineRoot: byId('timeline'), viewRoot: byId('view'), dropTarget: document },
+    { toggle: byId<HTMLButtonElement>('data-toggle'), root: byId('data'), timelineRoot: byId('timeline'), viewRoot: byId('view'), dropTarget: document },
     { rotation, conventions, history, rowLink },
   );
 }
