@@ -165,6 +165,6 @@ test.describe('playing a recording', () => {
 });
 
 async function dataRegionOpen(page: Page): Promise<void> {
-  await page.getByRole('region', { name: 'Data' }).getByText(/^Data: open a file/).click();
+  await page.getByRole('region', { name: 'Data' }).getByRole('button', { name: /^Data: open a file/ }).click();
   await expect(page.locator('input[name="data.file"]')).toBeVisible();
 }

@@ -1,5 +1,5 @@
 /**
- * The Data section's door, in the main bundle: the feature itself (./feature.ts, the worker, uPlot) is imported only
+ * The Data section's door (a disclosure button), in the main bundle: the feature itself (./feature.ts, the worker, uPlot) is imported only
  * when the user opens the section or drops a file on the page, so the page's first load stays small.
  */
 
@@ -9,8 +9,8 @@ import type { DataFeature } from './feature';
 import type { RowLink } from './rowLink';
 
 export interface DataEntryParts {
-  /** The fold the user opens; the feature's controls go into `root` inside it. */
-  readonly details: HTMLDetailsElement;
+  /** The button that shows and hides `root` (aria-expanded, aria-controls); the feature's controls go into `root`. */
+  readonly toggle: HTMLButtonElement;
   readonly root: HTMLElement;
   /** Under the cube: where the timeline and the plots go. */
   readonly timelineRoot: HTMLElement;
@@ -49,10 +49,12 @@ export function connectDataEntry(parts: DataEntryParts, stores: DataStores): () 
     return feature;
   };
 
-  parts.details.addEventListener('toggle', () => {
-    if (parts.details.open) void open();
-  }, { signal });
-  if (parts.details.open) void open();
+  const show = (shown: boolean) => {
+    parts.toggle.setAttribute('aria-expanded', String(shown));
+    parts.root.hidden = !shown;
+    if (shown) void open();
+  };
+  parts.toggle.addEventListener('click', () => show(parts.toggle.getAttribute('aria-expanded') !== 'true'), { signal });
 
   const target = parts.dropTarget as HTMLElement;
   target.addEventListener('dragover', (event: DragEvent) => {
@@ -64,7 +66,7 @@ export function connectDataEntry(parts: DataEntryParts, stores: DataStores): () 
     const file = event.dataTransfer?.files[0];
     if (!file) return;
     event.preventDefault();
-    parts.details.open = true;
+    show(true);
     void open().then((f) => f.load(file));
   }, { signal });
 
