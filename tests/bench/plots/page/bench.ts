@@ -101,7 +101,7 @@ function uplotM4(): Candidate {
 }
 
 function chartJs(): Candidate {
-  let chart: Chart<'line', { x: number; y: number }[]>;
+  let chart: Chart;
   return {
     name: 'Chart.js 4.6.1, decimation min-max',
     create(root) {
@@ -128,8 +128,8 @@ function chartJs(): Candidate {
       });
     },
     setRange(min, max) {
-      chart.options.scales!['x']!.min = min;
-      chart.options.scales!['x']!.max = max;
+      chart.options.scales['x']!.min = min;
+      chart.options.scales['x']!.max = max;
       chart.update('none');
     },
     destroy: () => chart.destroy(),
