@@ -79,6 +79,7 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
   /** The x range in view (every plot's). */
   let view: { min: number; max: number } = { min: 0, max: 1 };
   let cursorX: number | null = null;
+  let frameId = 0;
   let generation = 0;
 
   const width = () => Math.max(200, Math.floor(root.clientWidth || 300));
@@ -107,7 +108,13 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
       if (hi > full.max) [lo, hi] = [full.max - (hi - lo), full.max];
     }
     view = { min: lo, max: hi };
-    for (const chart of charts) render(chart);
+    // A burst of wheel or pointer events draws once, in the next frame.
+    if (frameId === 0) {
+      frameId = requestAnimationFrame(() => {
+        frameId = 0;
+        for (const chart of charts) render(chart);
+      });
+    }
   };
 
   /** Gives the plot the rows its width shows of the range in view, and moves the cursor line. */
@@ -257,6 +264,7 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
     },
     dispose() {
       generation++;
+      cancelAnimationFrame(frameId);
       observer.disconnect();
       controller.abort();
       clear();
