@@ -199,7 +199,6 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
     plot.over.append(cursor);
     const chart = { plot, cursor, x, curves: curves.map((c) => c.values) };
     interact(chart);
-    render(chart);
     return chart;
   };
 
@@ -255,7 +254,12 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
         // One chart per task; a newer setData (or dispose) stops this one.
         await yieldTask();
         if (mine !== generation) return;
-        charts.push(makeChart(title, curves, x, xLabel, yLabel, yRange));
+        const chart = makeChart(title, curves, x, xLabel, yLabel, yRange);
+        charts.push(chart);
+        // Building the chart and drawing its curves are two tasks.
+        await yieldTask();
+        if (mine !== generation) return;
+        render(chart);
       }
     },
     setCursor(x) {
