@@ -37,6 +37,12 @@ export default defineConfig({
   },
   // The app built from the current sources, then served as a course site would serve it. Never an older build or a
   // server already running: the run always tests what is in the working tree.
+  projects: [
+    { name: 'main', testIgnore: /load-a-large-file\.spec\.ts/ },
+    // Measures the page's long tasks: run after the rest, alone, so that other tests' browsers on the same 2 cores do
+    // not lengthen them (a busy machine made 51–160 ms tasks out of the page's 20–40 ms ones).
+    { name: 'alone', testMatch: /load-a-large-file\.spec\.ts/, dependencies: ['main'] },
+  ],
   webServer: {
     // As `npm run build:app`, then preview. --bypass-lock: Vite refuses a second build or preview of the same project at
     // once, even into another build folder (parallel runs each have their own $ARCBALL_OUT_DIR).

@@ -9,18 +9,10 @@
 
 import type { Locator, Page } from '@playwright/test';
 import { expect, test } from './support/fixtures';
-import { COS45, elementHostHtml, serveHostPage } from './support/embedding';
+import { COS45, openCoursePage, viewer } from './support/embedding';
 import { hamilton, quatAbout } from '../support/rotation';
 
-async function openHost(page: Page, body: string): Promise<void> {
-  await serveHostPage(page, 'course-page.html', elementHostHtml(body));
-  await page.goto('./course-page.html');
-  await page.waitForFunction(() => customElements.get('arcball-viewer') !== undefined);
-}
-
-function viewer(page: Page, id: string): Locator {
-  return page.locator(`arcball-viewer#${id}`);
-}
+const openHost = openCoursePage;
 
 function notice(page: Page, id: string): Locator {
   return viewer(page, id).getByRole('alert').filter({ hasText: /arcball-viewer/ });

@@ -3,20 +3,12 @@
  * and nothing sticking out; a read-only panel offers no Apply and no Reset; `compact` folds the forms.
  */
 
-import type { Locator, Page } from '@playwright/test';
+import type { Locator } from '@playwright/test';
 import { expect, test } from './support/fixtures';
-import { elementHostHtml, serveHostPage } from './support/embedding';
+import { openCoursePage, viewer } from './support/embedding';
 import { cutOffFields, overflowingSideways } from './support/layout';
 
-async function openHost(page: Page, body: string): Promise<void> {
-  await serveHostPage(page, 'course-page.html', elementHostHtml(body));
-  await page.goto('./course-page.html');
-  await page.waitForFunction(() => customElements.get('arcball-viewer') !== undefined);
-}
-
-function viewer(page: Page, id: string): Locator {
-  return page.locator(`arcball-viewer#${id}`);
-}
+const openHost = openCoursePage;
 
 /** The longest text each field shows (6 decimals): −179.999999 for an angle in degrees, −0.999999 for a unit value. */
 const LONGEST: Readonly<Record<string, string>> = {

@@ -8,20 +8,12 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion } from 'three';
 import { fieldLabels, fieldOrder, input, panelForm, radio, select, sequenceQuat, MATRIX_FIELDS } from './support/conventions';
-import { elementHostHtml, serveHostPage } from './support/embedding';
+import { openCoursePage, viewer } from './support/embedding';
 import { expect, test } from './support/fixtures';
 import { angle2dcm } from '../support/matlab';
 import { DEG, hamilton, quatAbout, rotationDistance, type Quat4 } from '../support/rotation';
 
-async function openHost(page: Page, body: string): Promise<void> {
-  await serveHostPage(page, 'conventions-host.html', elementHostHtml(body));
-  await page.goto('./conventions-host.html');
-  await page.waitForFunction(() => customElements.get('arcball-viewer') !== undefined);
-}
-
-function viewer(page: Page, id: string): Locator {
-  return page.locator(`arcball-viewer#${id}`);
-}
+const openHost = openCoursePage;
 
 /** The element's notice: its role="alert" that names the element (the forms' alerts are hidden). */
 function notice(page: Page, id: string): Locator {

@@ -7,9 +7,9 @@
 
 import type { Page } from '@playwright/test';
 import { axeViolations } from './support/a11y';
-import { chooseFile, dataSummary, openData, timelineRegion, visiblyOverlappingPairs } from './support/data';
+import { chooseFile, dataSummary, openData, timelineRegion } from './support/data';
 import { expect, test } from './support/fixtures';
-import { sidewaysScroll, tabThrough } from './support/layout';
+import { overlappingPairs, sidewaysScroll, tabThrough } from './support/layout';
 import { BAD_ROWS_CSV, IMU_CSV } from '../support/dataFiles';
 
 async function openRecording(page: Page, text = IMU_CSV): Promise<void> {
@@ -46,7 +46,7 @@ for (const { name, width, height } of VIEWPORTS) {
     await page.setViewportSize({ width, height });
     await openRecording(page);
     expect(await sidewaysScroll(page), 'the page scrolls sideways by').toBeLessThanOrEqual(0);
-    expect(await visiblyOverlappingPairs(page, BOXES)).toEqual([]);
+    expect(await overlappingPairs(page, BOXES)).toEqual([]);
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     const stops = await tabThrough(page, 250);
     const hidden = stops.filter((s) => !s.inViewport || !s.uncovered).map((s) => `${s.what}${s.inViewport ? '' : ' out of view'}${s.uncovered ? '' : ' covered'}`);

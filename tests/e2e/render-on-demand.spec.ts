@@ -5,52 +5,11 @@
 
 import { cubeCanvas } from './support/app';
 import { cubeView, expect, test } from './support/fixtures';
-
-declare global {
-  interface Window {
-    /** rAF callbacks waiting, and animation frames in which any ran. */
-    __frames: { pending: number; ran: number; waitTwoFrames(): Promise<void> };
-  }
-}
-
-/** Counts frames: wraps requestAnimationFrame (whichever is in place: the browser's, or the fake one of page.clock). */
-function countFrames(): void {
-  const request = window.requestAnimationFrame.bind(window);
-  const cancel = window.cancelAnimationFrame.bind(window);
-  const pending = new Set<number>();
-  const frames = {
-    get pending() {
-      return pending.size;
-    },
-    ran: 0,
-    // Two frames of the page's own clock, not counted: long enough for a loop to have asked for its next frame.
-    waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
-  };
-  window.__frames = frames;
-  // Frames, not callbacks: the view and the panel may each have one in the same frame (same timestamp).
-  let lastTime = -1;
-  window.requestAnimationFrame = (callback) => {
-    const id = request((time) => {
-      pending.delete(id);
-      if (time !== lastTime) frames.ran++;
-      lastTime = time;
-      callback(time);
-    });
-    pending.add(id);
-    return id;
-  };
-  window.cancelAnimationFrame = (id) => {
-    pending.delete(id);
-    cancel(id);
-  };
-}
+import { countFrames, frameCount as frames } from './support/motion';
 
 test.beforeEach(async ({ page }) => {
   await page.addInitScript(countFrames);
 });
-
-const frames = (page: import('@playwright/test').Page) =>
-  page.evaluate(() => ({ pending: window.__frames.pending, ran: window.__frames.ran }));
 
 test.describe('drawing on demand', () => {
   test('an idle page asks for no frames', async ({ page }) => {

@@ -64,3 +64,15 @@ export function webglContextProblems(messages: readonly string[]): string[] {
     (m) => /WebGL|context lost|CONTEXT_LOST/i.test(m) && !/GPU stall due to ReadPixels/i.test(m),
   );
 }
+
+/** Opens a course page with `body` (and `head`) that loads the built element, once <arcball-viewer> is defined. */
+export async function openCoursePage(page: Page, body: string, head = ''): Promise<void> {
+  await serveHostPage(page, 'course-page.html', elementHostHtml(body, head));
+  await page.goto('./course-page.html');
+  await page.waitForFunction(() => customElements.get('arcball-viewer') !== undefined);
+}
+
+/** The <arcball-viewer> with this id. */
+export function viewer(page: Page, id: string): Locator {
+  return page.locator(`arcball-viewer#${id}`);
+}

@@ -61,16 +61,32 @@ export async function sidewaysScroll(page: Page): Promise<number> {
 }
 
 /**
- * Pairs of the elements matching `selector` (in the document) that overlap by more than a pixel each way, leaving
- * out an element and its own ancestors or descendants.
+ * Pairs of the elements matching `selector` (in the document) that overlap, as seen, by more than a pixel each way,
+ * leaving out an element and its own ancestors or descendants. Each box is cut to its scrolling or clipping ancestors
+ * (the cube's pane scrolls what is under the cube inside itself on a desktop, so boxes scrolled out of it are not
+ * over what lies below the pane).
  */
 export async function overlappingPairs(page: Page, selector: string): Promise<string[]> {
   return page.evaluate((selector) => {
     const describe = (el: Element) =>
       `<${el.tagName.toLowerCase()} ${el.getAttribute('name') ?? el.id ?? ''}${el.className ? `.${el.className}` : ''}> "${(el.textContent ?? '').trim().slice(0, 30)}"`;
+    const visibleBox = (el: Element) => {
+      const r = el.getBoundingClientRect();
+      let { left, top, right, bottom } = r;
+      for (let p = el.parentElement; p; p = p.parentElement) {
+        const style = getComputedStyle(p);
+        if (style.overflowX === 'visible' && style.overflowY === 'visible') continue;
+        const c = p.getBoundingClientRect();
+        left = Math.max(left, c.left);
+        top = Math.max(top, c.top);
+        right = Math.min(right, c.right);
+        bottom = Math.min(bottom, c.bottom);
+      }
+      return { left, top, right, bottom };
+    };
     const shown = [...document.querySelectorAll(selector)]
-      .map((el) => ({ el, r: el.getBoundingClientRect() }))
-      .filter(({ el, r }) => r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden');
+      .map((el) => ({ el, r: visibleBox(el) }))
+      .filter(({ el, r }) => r.right - r.left > 0 && r.bottom - r.top > 0 && getComputedStyle(el).visibility !== 'hidden');
     const out: string[] = [];
     for (let i = 0; i < shown.length; i++) {
       for (let j = i + 1; j < shown.length; j++) {

@@ -10,8 +10,43 @@ import type { Quat4 } from '../../support/rotation';
 declare global {
   interface Window {
     /** rAF callbacks waiting, and animation frames in which any ran. */
-    __viewFrames: { pending: number; ran: number };
+    __frames: { pending: number; ran: number; waitTwoFrames(): Promise<void> };
   }
+}
+
+/**
+ * An init script that counts frames: wraps requestAnimationFrame (whichever is in place: the browser's, or the fake
+ * one of page.clock, if the clock was installed first). Counts frames, not callbacks: the view, the panel and an
+ * animation may each have one in the same frame (same timestamp).
+ */
+export function countFrames(): void {
+  const request = window.requestAnimationFrame.bind(window);
+  const cancel = window.cancelAnimationFrame.bind(window);
+  const pending = new Set<number>();
+  const frames = {
+    get pending() {
+      return pending.size;
+    },
+    ran: 0,
+    // Two frames of the page's own clock, not counted: long enough for a loop to have asked for its next frame.
+    waitTwoFrames: () => new Promise<void>((resolve) => request(() => request(() => resolve()))),
+  };
+  window.__frames = frames;
+  let lastTime = -1;
+  window.requestAnimationFrame = (callback) => {
+    const id = request((time) => {
+      pending.delete(id);
+      if (time !== lastTime) frames.ran++;
+      lastTime = time;
+      callback(time);
+    });
+    pending.add(id);
+    return id;
+  };
+  window.cancelAnimationFrame = (id) => {
+    pending.delete(id);
+    cancel(id);
+  };
 }
 
 /** The rotation the view drew in its last frame when it is not the store's; undefined when it shows the store's. */
@@ -45,38 +80,11 @@ const START = new Date('2026-01-05T09:00:00Z').getTime();
 export async function installClockAndFrameCounter(page: Page): Promise<void> {
   await page.clock.install({ time: START });
   await page.clock.pauseAt(START + 1000);
-  await page.addInitScript(() => {
-    const request = window.requestAnimationFrame.bind(window);
-    const cancel = window.cancelAnimationFrame.bind(window);
-    const pending = new Set<number>();
-    const frames = {
-      get pending() {
-        return pending.size;
-      },
-      ran: 0,
-    };
-    window.__viewFrames = frames;
-    // Frames, not callbacks: the view, the panel and an animation may each have one in the same frame (same time).
-    let lastTime = -1;
-    window.requestAnimationFrame = (callback) => {
-      const id = request((time) => {
-        pending.delete(id);
-        if (time !== lastTime) frames.ran++;
-        lastTime = time;
-        callback(time);
-      });
-      pending.add(id);
-      return id;
-    };
-    window.cancelAnimationFrame = (id) => {
-      pending.delete(id);
-      cancel(id);
-    };
-  });
+  await page.addInitScript(countFrames);
 }
 
 export async function frameCount(page: Page): Promise<{ pending: number; ran: number }> {
-  return page.evaluate(() => ({ pending: window.__viewFrames.pending, ran: window.__viewFrames.ran }));
+  return page.evaluate(() => ({ pending: window.__frames.pending, ran: window.__frames.ran }));
 }
 
 /** Lets `ms` of the page's (fake) time pass: its timers and animation frames run, one frame per 16 ms. */
