@@ -40,7 +40,7 @@ export const PROGRESS_INTERVAL_MS = 40;
 class Cancelled extends Error {}
 
 /** Returns to the event loop (a macrotask, so a message from the page is taken first), without setTimeout's clamping. */
-function yieldToEventLoop(): Promise<void> {
+export function yieldToEventLoop(): Promise<void> {
   return new Promise((resolve) => {
     const channel = new MessageChannel();
     channel.port1.onmessage = () => {

@@ -23,7 +23,7 @@ export {
   type OutputSpec,
 } from './forms';
 export { guessColumns, nameKey, type ColumnGuess, type GuessDefaults } from './guess';
-export { createDataHost, type DataHost, type Post } from './host';
+export { createDataHost, yieldToEventLoop, type DataHost, type Post } from './host';
 export { SAMPLE_ROWS, scanLayout, splitFields, type Delimiter, type ScannedLayout, type TableLayout } from './layout';
 export { plotData, plotDataInSteps, type PlotData, type PlotOptions } from './plots';
 export type * from './protocol';

@@ -10,6 +10,7 @@
 import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
 import { Euler as ThreeEuler, Matrix4 } from 'three';
 import type { Euler, Mat3, Quat, Vec3 } from '../../src/math/index';
+import { seededRandom } from '../support/random';
 
 // gl-matrix allocates Float32Array by default; float64 is the like-for-like comparison with our plain numbers.
 // This must run before any gl-matrix create() (here and in pairs.ts, which imports this module first).
@@ -19,19 +20,8 @@ glMatrix.setMatrixArrayType(Float64Array as unknown as Float32ArrayConstructor);
 /** A power of two: big enough to defeat constant folding and branch-history memorisation, small enough for L1/L2. */
 export const POOL_SIZE = 1024;
 
-/** mulberry32: a tiny seeded PRNG, so every run benchmarks the same inputs. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
-const random = rng(0x5eed_a4cb);
+const random = seededRandom(0x5eed_a4cb);
 const uniform = (lo: number, hi: number): number => lo + (hi - lo) * random();
 
 /** Uniformly random unit quaternion (Shoemake 1992), scalar first, w ≥ 0. */

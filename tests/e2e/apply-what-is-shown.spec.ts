@@ -10,22 +10,12 @@ import type { Page } from '@playwright/test';
 import { FIELDS, FORMS, openApp, type FormId } from './support/app';
 import { expect, test } from './support/fixtures';
 import { hamilton, quatAbout, rotationDistance, type Quat4 } from '../support/rotation';
+import { seededRandom } from '../support/random';
 
-/** mulberry32: a small seeded generator, so a failure can be replayed. */
-function generator(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Uniform random rotations (Shoemake, Graphics Gems III: uniform random rotations). */
 function randomRotations(count: number, seed: number): Quat4[] {
-  const random = generator(seed);
+  const random = seededRandom(seed);
   return Array.from({ length: count }, () => {
     const [u1, u2, u3] = [random(), random(), random()];
     const a = Math.sqrt(1 - u1);

@@ -12,23 +12,10 @@ import { applyForm, cubeCanvas, openApp } from './support/app';
 import { cubeSurface } from './support/canvas';
 import { expect, test } from './support/fixtures';
 import { elementHostHtml, serveHostPage } from './support/embedding';
-import { luma, picture, pixel, saturation, type Picture, type Rgba } from './support/pixels';
+import { boxIn, contrastIn, luma, picture, pixel, saturation, type Box, type Picture } from './support/pixels';
 
 const CUBE_REACH = 0.64;
 
-interface Box {
-  x: number;
-  y: number;
-  width: number;
-  height: number;
-}
-
-/** The box of `target` relative to the surface's top left, CSS px. */
-async function boxIn(surface: Locator, target: Locator): Promise<Box> {
-  const s = (await surface.boundingBox())!;
-  const t = (await target.boundingBox())!;
-  return { x: t.x - s.x, y: t.y - s.y, width: t.width, height: t.height };
-}
 
 /** Distance from the view's centre to the nearest point of the box, in units of R. */
 function nearestInR(box: Box, width: number, height: number): number {
@@ -52,27 +39,6 @@ function legendRows(surface: Locator): Locator[] {
   return [surface.getByText(/^(the cube’s axes|cube)$/), surface.getByText(/^(world axes|world)$/)].map((words) => words.locator('..'));
 }
 
-/** sRGB relative luminance (WCAG 2). */
-function luminance(c: Rgba): number {
-  const lin = (v: number) => ((v /= 255) <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
-  return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
-}
-
-/**
- * Text contrast in a box: the box's corner pixel is the background (glyphs do not reach the corners); the ratio is
- * between it and the pixel inside that differs most from it.
- */
-function contrastIn(p: Picture, box: Box): number {
-  const background = luminance(pixel(p, Math.ceil(box.x), Math.ceil(box.y)));
-  let best = 1;
-  for (let y = Math.ceil(box.y); y < box.y + box.height - 1; y++) {
-    for (let x = Math.ceil(box.x); x < box.x + box.width - 1; x++) {
-      const l = luminance(pixel(p, x, y));
-      best = Math.max(best, (Math.max(l, background) + 0.05) / (Math.min(l, background) + 0.05));
-    }
-  }
-  return best;
-}
 
 /** The height, px, of the rows in the box holding a pixel darker than luma 120 (a dark glyph on a light view). */
 function glyphHeight(p: Picture, box: Box): number {

@@ -9,13 +9,13 @@
  * centre, the rotation's axis 1.15 units (then its arrowhead), the cube's own axes 0.95.
  */
 
-import type { Locator, Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { cubeCanvas } from './support/app';
 import { colourIn, cubeSurface, projectToR } from './support/canvas';
 import { cubeView, expect, test } from './support/fixtures';
 import { elementHostHtml, serveHostPage } from './support/embedding';
 import { frameCount, installClockAndFrameCounter, letTimePass } from './support/motion';
-import { isViolet, lead, picture, pixel, saturation, type Rgba } from './support/pixels';
+import { boxIn, contrastIn, isViolet, lead, picture, pixel, saturation, type Box, type Rgba } from './support/pixels';
 import { hamilton, quatAbout } from '../support/rotation';
 
 const checkbox = (page: Page, name: 'axis' | 'bodyAxes' | 'gimbal') => page.locator(`input[name="show.${name}"]`);
@@ -77,25 +77,6 @@ test.describe('the cube’s own axes (show.bodyAxes)', () => {
     await expect(xLetter).toBeVisible();
   });
 
-  /** sRGB relative luminance (WCAG 2). */
-  function luminance(c: Rgba): number {
-    const lin = (v: number) => ((v /= 255) <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
-    return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
-  }
-
-  interface Box {
-    x: number;
-    y: number;
-    width: number;
-    height: number;
-  }
-
-  /** The box of `target` relative to the surface's top left, CSS px. */
-  async function boxIn(surface: Locator, target: Locator): Promise<Box> {
-    const s = (await surface.boundingBox())!;
-    const t = (await target.boundingBox())!;
-    return { x: t.x - s.x, y: t.y - s.y, width: t.width, height: t.height };
-  }
 
   for (const euler of [['30', '20', '10'], ['-50', '70', '130'], ['120', '-30', '75']] as const) {
     test(`the letters x′ y′ z′ at Euler ${euler.join(', ')}: 12 px or more, contrast 4.5 or more, never over the cube`, async ({ page }) => {
@@ -123,18 +104,14 @@ test.describe('the cube’s own axes (show.bodyAxes)', () => {
       const cy = under.height / 2;
       for (const [name, box] of boxes) {
         let cube = 0;
-        let best = 1;
-        const background = luminance(pixel(withLetters, Math.ceil(box.x), Math.ceil(box.y)));
         for (let y = Math.ceil(box.y); y < box.y + box.height - 1; y++) {
           for (let x = Math.ceil(box.x); x < box.x + box.width - 1; x++) {
             const onWorldAxis = (x >= cx && Math.abs(y - cy) <= 3) || (y <= cy && Math.abs(x - cx) <= 3);
             if (!onWorldAxis && saturation(pixel(under, x, y)) >= 60) cube++;
-            const l = luminance(pixel(withLetters, x, y));
-            best = Math.max(best, (Math.max(l, background) + 0.05) / (Math.min(l, background) + 0.05));
           }
         }
         expect(cube, `${name}: pixels of the cube under it`).toBe(0);
-        expect(best, `${name}: contrast`).toBeGreaterThanOrEqual(4.5);
+        expect(contrastIn(withLetters, box), `${name}: contrast`).toBeGreaterThanOrEqual(4.5);
       }
     });
   }

@@ -11,7 +11,7 @@
 
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { PlotData } from '../../data';
+import { yieldToEventLoop, type PlotData } from '../../data';
 import { eulerAngleNames, eulerAxisNames } from '../../text/eulerForm';
 import { element } from '../dom';
 import { decimate } from './decimate';
@@ -29,17 +29,6 @@ const INK = '#1d2330';
 const XYZ = ['#c62828', '#2e7d32', '#1f5fbf'] as const;
 const PLOT_HEIGHT = 150;
 
-/** Returns to the event loop (a macrotask) so one chart's drawing is one task: the page never waits long. */
-function yieldTask(): Promise<void> {
-  return new Promise((resolve) => {
-    const channel = new MessageChannel();
-    channel.port1.onmessage = () => {
-      channel.port1.close();
-      resolve();
-    };
-    channel.port2.postMessage(null);
-  });
-}
 
 interface Chart {
   readonly plot: uPlot;
@@ -252,12 +241,12 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
       ];
       for (const [title, curves, yLabel, yRange] of specs) {
         // One chart per task; a newer setData (or dispose) stops this one.
-        await yieldTask();
+        await yieldToEventLoop();
         if (mine !== generation) return;
         const chart = makeChart(title, curves, x, xLabel, yLabel, yRange);
         charts.push(chart);
         // Building the chart and drawing its curves are two tasks.
-        await yieldTask();
+        await yieldToEventLoop();
         if (mine !== generation) return;
         render(chart);
       }

@@ -160,3 +160,40 @@ export function crop(p: Picture, box: { x: number; y: number; width: number; hei
   }
   return { width, height, data };
 }
+
+/** A box in a picture, CSS px from the surface's top left. */
+export interface Box {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** The box of `target` relative to the surface's top left, CSS px. */
+export async function boxIn(surface: Locator, target: Locator): Promise<Box> {
+  const s = (await surface.boundingBox())!;
+  const t = (await target.boundingBox())!;
+  return { x: t.x - s.x, y: t.y - s.y, width: t.width, height: t.height };
+}
+
+/** sRGB relative luminance (WCAG 2). */
+export function luminance(c: Rgba): number {
+  const lin = (v: number) => ((v /= 255) <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
+  return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+}
+
+/**
+ * Text contrast in a box: the box's corner pixel is the background (glyphs do not reach the corners); the ratio is
+ * between it and the pixel inside that differs most from it.
+ */
+export function contrastIn(p: Picture, box: Box): number {
+  const background = luminance(pixel(p, Math.ceil(box.x), Math.ceil(box.y)));
+  let best = 1;
+  for (let y = Math.ceil(box.y); y < box.y + box.height - 1; y++) {
+    for (let x = Math.ceil(box.x); x < box.x + box.width - 1; x++) {
+      const l = luminance(pixel(p, x, y));
+      best = Math.max(best, (Math.max(l, background) + 0.05) / (Math.min(l, background) + 0.05));
+    }
+  }
+  return best;
+}

@@ -22,7 +22,7 @@ import {
 } from '../../../src/text/forms';
 import { rotationAngle, sequenceQuat } from '../../support/conventions';
 import { DEG, quatAbout } from '../../support/rotation';
-import { ALL_CONVENTIONS } from './helpers';
+import { ALL_CONVENTIONS, thrown } from './helpers';
 
 const S = Math.SQRT1_2;
 const PI = Math.PI;
@@ -31,17 +31,6 @@ const c = (changes: Partial<Conventions>): Conventions => ({ ...D, ...changes })
 
 const QZ90: Quat = [S, 0, 0, S];
 const QX90: Quat = [S, S, 0, 0];
-
-/** The error `fn` throws (fails if it throws none). */
-function thrown(fn: () => unknown): Error {
-  try {
-    fn();
-  } catch (error) {
-    if (error instanceof Error) return error;
-    throw new Error(`threw a non-Error: ${String(error)}`);
-  }
-  throw new Error('did not throw');
-}
 
 describe('FORMS', () => {
   it('lists the five forms in order: euler, axisAngle, quat, rotvec, matrix', () => {

@@ -147,3 +147,14 @@ export class WorstLog {
     return [...this.#worst].map(([key, { value, bound }]) => `${key}: worst ${value.toExponential(2)} (bound ${bound.toExponential(2)}, ${((100 * value) / bound).toFixed(0)} %)`);
   }
 }
+
+/** The error `fn` throws (fails the test if it throws none, or throws something that is not an Error). */
+export function thrown(fn: () => unknown): Error {
+  try {
+    fn();
+  } catch (error) {
+    if (error instanceof Error) return error;
+    throw new Error(`threw a non-Error: ${String(error)}`);
+  }
+  throw new Error('did not throw');
+}

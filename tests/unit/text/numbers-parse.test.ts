@@ -6,20 +6,10 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { formatExact, formatNumberList, parseNumber, parseNumberList } from '../../../src/text/numbers';
+import { thrown } from './helpers';
 
 const LABEL = 'ψ (about z, °)';
 const anyFinite = fc.double({ noNaN: true, noDefaultInfinity: true });
-
-/** The error fn throws; fails the test if it throws nothing. */
-function thrown(fn: () => unknown): Error {
-  try {
-    fn();
-  } catch (error) {
-    if (error instanceof Error) return error;
-    throw new Error(`threw a non-Error: ${String(error)}`);
-  }
-  throw new Error('did not throw');
-}
 
 /** A lone (unpaired) UTF-16 surrogate: what slicing a string in the middle of an emoji leaves. */
 const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/;

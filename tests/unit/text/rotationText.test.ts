@@ -13,7 +13,7 @@ import { FORM_IDS, formById, type FormId } from '../../../src/text/forms';
 import { ROTATION_KEYS, exactValues, readRotationText, writeRotationText } from '../../../src/text/rotationText';
 import { angle2dcm, formatShort, rotationAngle, sequenceQuat } from '../../support/conventions';
 import { DEG } from '../../support/rotation';
-import { WorstLog, anyConventions, anyRotation } from './helpers';
+import { WorstLog, anyConventions, anyRotation, thrown } from './helpers';
 
 const S = Math.SQRT1_2;
 const D = DEFAULT_CONVENTIONS;
@@ -21,16 +21,6 @@ const c = (changes: Partial<Conventions>): Conventions => ({ ...D, ...changes })
 
 const log = new WorstLog();
 afterAll(() => console.log(`Exact text read back, rotation angle (rad):\n  ${log.lines().join('\n  ')}`));
-
-function thrown(fn: () => unknown): Error {
-  try {
-    fn();
-  } catch (error) {
-    if (error instanceof Error) return error;
-    throw new Error(`threw a non-Error: ${String(error)}`);
-  }
-  throw new Error('did not throw');
-}
 
 /** A unit quaternion as the store keeps it (normalized, w ≥ 0): what links and attributes are written from. */
 const stored = anyRotation.map((q) => {
