@@ -9,7 +9,7 @@ import type { Page } from '@playwright/test';
 import { axeViolations } from './support/a11y';
 import { chooseFile, dataSummary, openData, timelineRegion } from './support/data';
 import { expect, test } from './support/fixtures';
-import { overlappingPairs, sidewaysScroll, tabThrough } from './support/layout';
+import { VIEWPORTS, overlappingPairs, sidewaysScroll, tabThrough } from './support/layout';
 import { BAD_ROWS_CSV, IMU_CSV } from '../support/dataFiles';
 
 async function openRecording(page: Page, text = IMU_CSV): Promise<void> {
@@ -26,13 +26,6 @@ test('axe: a recording loaded (timeline, plots, conversion) and a file with refu
   await expect(dataSummary(page)).toHaveText('3 rows read, 3 refused.');
   expect(await axeViolations(page), 'refused rows listed').toEqual([]);
 });
-
-const VIEWPORTS = [
-  { name: 'a phone', width: 390, height: 844 },
-  { name: '200 % zoom', width: 640, height: 400 },
-  { name: 'a tiny window', width: 320, height: 256 },
-  { name: 'a desktop', width: 1280, height: 800 },
-];
 
 const BOXES = [
   'h1', '.hint', '.arcball-view', 'main input', 'main select', 'main button', 'main textarea', '.setting-legend',

@@ -6,14 +6,7 @@
 
 import type { Page } from '@playwright/test';
 import { expect, test } from './support/fixtures';
-import { overlappingPairs, sidewaysScroll, tabThrough } from './support/layout';
-
-const VIEWPORTS = [
-  { name: 'a phone', width: 390, height: 844 },
-  { name: '200 % zoom', width: 640, height: 400 },
-  { name: 'a tiny window', width: 320, height: 256 },
-  { name: 'a desktop', width: 1280, height: 800 },
-];
+import { VIEWPORTS, overlappingPairs, sidewaysScroll, tabThrough } from './support/layout';
 
 /** What must never overlap each other: every control, label and line of text of the page. */
 const BOXES = [

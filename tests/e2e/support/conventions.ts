@@ -7,18 +7,13 @@
 import type { BrowserContext, Locator, Page } from '@playwright/test';
 import { expect } from './fixtures';
 import { hamilton, quatAbout, type Quat4 } from '../../support/rotation';
+import { FORMS } from './app';
 
 /** Where the panel lives: the page, or an <arcball-viewer> element. */
 export type Scope = Page | Locator;
 
-export const FORM_NAMES = {
-  euler: 'Euler angles',
-  axisAngle: 'Euler axis and angle',
-  quat: 'Quaternion',
-  rotvec: 'Rotation vector',
-  matrix: 'Rotation matrix',
-} as const;
-export type FormName = keyof typeof FORM_NAMES;
+export const FORM_NAMES = FORMS;
+export type FormName = keyof typeof FORMS;
 
 export function panelForm(scope: Scope, id: FormName): Locator {
   return scope.getByRole('form', { name: FORM_NAMES[id], exact: true });

@@ -153,3 +153,11 @@ export async function tabThrough(page: Page, limit = 120): Promise<FocusStop[]> 
   }
   return stops;
 }
+
+/** The window sizes a page must work at: a phone, 200 % zoom of a small laptop, a tiny window, a desktop. */
+export const VIEWPORTS = [
+  { name: 'a phone', width: 390, height: 844 },
+  { name: '200 % zoom', width: 640, height: 400 },
+  { name: 'a tiny window', width: 320, height: 256 },
+  { name: 'a desktop', width: 1280, height: 800 },
+] as const;
