@@ -304,4 +304,14 @@ test.describe('the app remembers the last settings; a link\'s settings win', () 
     for (const [i, value] of ['0', '0', '90'].entries()) await expect(input(page, EULER_FIELDS[i]!)).toHaveValue(value);
     await expect(input(page, MATRIX_FIELDS[1]!)).toHaveValue('-1');
   });
+
+  test("an embedded view's settings are not remembered: they do not change the app's on that site", async ({ page }) => {
+    await openFresh(page, '?embed#euler=30,20,10&seq=ZYX&units=rad');
+    await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
+    // The embed writes its link as usual, but nothing into localStorage.
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('seq=ZYX');
+    expect(await page.evaluate(() => localStorage.length)).toBe(0);
+    await openFresh(page, '');
+    await expectSettings(page, {});
+  });
 });

@@ -166,6 +166,13 @@ test.describe('forms chooses the forms', () => {
     await expectRotation(page, 'v', sequenceQuat('xyz', [30, 20, 10]));
   });
 
+  test("forms named in another order are shown in the panel's own order", async ({ page }) => {
+    await openHost(page, '<arcball-viewer id="v" panel forms="matrix,quat,euler"></arcball-viewer>');
+    await expect.poll(() => formNames(viewer(page, 'v'))).toEqual(['Euler angles', 'Quaternion', 'Rotation matrix']);
+    await page.goto('./?forms=rotvec,euler');
+    await expect.poll(() => formNames(page)).toEqual(['Euler angles', 'Rotation vector']);
+  });
+
   test('?forms=euler,quat in the app shows only those two', async ({ page }) => {
     await page.goto('./?forms=euler,quat#euler=30,20,10');
     await expect.poll(() => formNames(page)).toEqual(['Euler angles', 'Quaternion']);

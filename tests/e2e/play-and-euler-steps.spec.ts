@@ -54,6 +54,15 @@ async function expectIdle(page: Page, view: Locator): Promise<void> {
 }
 
 test.describe('Play', () => {
+  test('at the identity there is nothing to play: Play is disabled until the cube is turned', async ({ page }) => {
+    await openPaused(page, './');
+    await expect(button(page, 'Play')).toBeDisabled();
+    await page.getByRole('application', { name: /^Cube view/ }).press('ArrowRight');
+    await expect(button(page, 'Play')).toBeEnabled();
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await expect(button(page, 'Play')).toBeDisabled();
+  });
+
   test('frames lie on the slerp path from the identity, angle growing as t·angle; then idle; the store never changes', async ({ page }) => {
     await openPaused(page, './#euler=30,20,10');
     const view = cubeView(page);
