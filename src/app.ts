@@ -9,7 +9,7 @@ import type { Quat } from './math';
 import { connectArcballControls } from './scene/arcballControls';
 import { rotationInWords } from './scene/rotationWords';
 import { connectView } from './scene/view';
-import type { ConventionsStore, RotationStore, Store } from './store';
+import { createStore, type ConventionsStore, type RotationStore, type Store } from './store';
 import { FORMS, type FormId } from './text/forms';
 import { connectAnnouncer, connectRotationAnnouncements } from './ui/announcer';
 import { connectCodeExport } from './ui/codeExport';
@@ -60,6 +60,8 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
   disposers.push(announcer.dispose);
   const announcements = connectRotationAnnouncements(store, announcer, rotationInWords);
   disposers.push(announcements.dispose);
+  /** A drag under way (the panel lets forms out of the window wait until it ends). */
+  const dragging = createStore(false);
   if (options.panelRoot) {
     const hidden = new Set(stores.exercise.get().hiddenForms);
     // Always in the panel's own order (euler, axisAngle, quat, rotvec, matrix), whatever order they were named in.
@@ -70,6 +72,7 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
         readonly,
         announce: announcer.announce,
         forms,
+        dragging,
         ...(options.compact ? { compact: true } : {}),
         ...(options.resetRotation ? { resetRotation: options.resetRotation } : {}),
       }),
@@ -90,7 +93,7 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
     if (!options.compact && !stores.exercise.get().hideNumbers) {
       const codeRoot = document.createElement('div');
       options.panelRoot.append(codeRoot);
-      disposers.push(connectCodeExport(codeRoot, store, conventions));
+      disposers.push(connectCodeExport(codeRoot, store, conventions, { dragging }));
     }
   }
   const view = connectView(options.viewRoot, store, { readonly });
@@ -113,9 +116,10 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
   );
   if (!readonly) {
     const controls = connectArcballControls(view.canvas, store, {
-      onDragChange: (dragging) => {
-        view.setDragOverlay(dragging);
-        gesture(dragging);
+      onDragChange: (active) => {
+        view.setDragOverlay(active);
+        gesture(active);
+        dragging.set(active);
       },
       onKeyBurstChange: gesture,
     });

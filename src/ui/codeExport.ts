@@ -3,12 +3,17 @@
  * copied at full precision. Follows the rotation and the conventions, at most once per animation frame.
  */
 
-import type { ConventionsStore, RotationStore } from '../store';
+import type { ConventionsStore, RotationStore, Store } from '../store';
 import { CODE_TARGETS, rotationAsCode, type CodeTarget } from '../text/code';
 import { copyText } from './clipboard';
 import { element } from './dom';
 
-export function connectCodeExport(root: HTMLElement, store: RotationStore, conventions: ConventionsStore): () => void {
+export function connectCodeExport(
+  root: HTMLElement,
+  store: RotationStore,
+  conventions: ConventionsStore,
+  { dragging }: { readonly dragging?: Store<boolean> } = {},
+): () => void {
   const controller = new AbortController();
   const { signal } = controller;
   const select = element(
@@ -34,8 +39,16 @@ export function connectCodeExport(root: HTMLElement, store: RotationStore, conve
   root.replaceChildren(section);
 
   let frame = 0;
+  // Out of the window during a drag, the snippet waits for the drag to end (see PanelOptions.dragging).
+  let onScreen = true;
+  const visibility = new IntersectionObserver(([entry]) => {
+    onScreen = entry?.isIntersecting ?? true;
+    schedule();
+  });
+  visibility.observe(section);
   const refresh = () => {
     frame = 0;
+    if (!onScreen && dragging?.get()) return;
     const text = rotationAsCode(select.value as CodeTarget, store.get(), conventions.get());
     if (code.textContent !== text) code.textContent = text;
   };
@@ -58,10 +71,12 @@ export function connectCodeExport(root: HTMLElement, store: RotationStore, conve
       schedule();
     }),
     conventions.listen(schedule),
+    dragging?.listen(schedule) ?? (() => {}),
   ];
   refresh();
   return () => {
     unsubscribers.forEach((unsubscribe) => unsubscribe());
+    visibility.disconnect();
     controller.abort();
     if (frame !== 0) cancelAnimationFrame(frame);
     root.replaceChildren();

@@ -6,7 +6,7 @@
  */
 
 import { IDENTITY_QUAT, type Quat } from '../math';
-import type { ConventionsStore, RotationStore } from '../store';
+import type { ConventionsStore, RotationStore, Store } from '../store';
 import { CONVENTION_PRESETS, presetOf, type Conventions } from '../text/conventions';
 import { FORMS, FormInputError, readText, showText, type Form, type FormId, type Setting } from '../text/forms';
 import { findNumbers } from '../text/numbers';
@@ -25,6 +25,11 @@ export interface PanelOptions {
   readonly resetRotation?: () => Quat;
   /** Says something to screen readers (a polite live region). */
   readonly announce?: (text: string) => void;
+  /**
+   * True while a drag turns the cube: forms out of the window then wait until it ends (every pointer move would
+   * otherwise lay out the whole panel again, for fields nobody sees).
+   */
+  readonly dragging?: Store<boolean>;
 }
 
 interface FormView {
@@ -48,6 +53,8 @@ interface FormView {
   shownFor: Quat | undefined;
   /** The conventions they were last set in. */
   shownIn: Conventions | undefined;
+  /** Whether any of it is in the window (IntersectionObserver). */
+  onScreen: boolean;
   /** The rotation the status message is about; the message goes when the rotation changes. */
   statusFor: Quat | undefined;
 }
@@ -174,6 +181,7 @@ export function connectPanel(
       dirty: false,
       shownFor: undefined,
       shownIn: undefined,
+      onScreen: true,
       statusFor: undefined,
     };
     copy.addEventListener(
@@ -312,11 +320,20 @@ export function connectPanel(
       presetSelect.value = presetOf(c)?.id ?? 'custom';
       relayout = false;
     }
-    for (const view of views) showValues(view, q, c);
+    const dragging = options.dragging?.get() ?? false;
+    for (const view of views) if (view.onScreen || !dragging) showValues(view, q, c);
   };
   const scheduleRefresh = () => {
     if (frame === 0) frame = requestAnimationFrame(refresh);
   };
+  const visibility = new IntersectionObserver((entries) => {
+    for (const entry of entries) {
+      const view = views.find((v) => v.element === entry.target);
+      if (view) view.onScreen = entry.isIntersecting;
+    }
+    scheduleRefresh();
+  });
+  for (const view of views) visibility.observe(view.element);
 
   // --- Changing -------------------------------------------------------------------------------------------
   const commit = (view: FormView, result: { rotation: Quat; note?: string }) => {
@@ -431,6 +448,7 @@ export function connectPanel(
   );
 
   const unsubscribeRotation = store.listen(scheduleRefresh);
+  const unsubscribeDragging = options.dragging?.listen(scheduleRefresh) ?? (() => {});
   const unsubscribeConventions = conventions.listen(() => {
     relayout = true;
     scheduleRefresh();
@@ -439,7 +457,9 @@ export function connectPanel(
 
   return () => {
     unsubscribeRotation();
+    unsubscribeDragging();
     unsubscribeConventions();
+    visibility.disconnect();
     controller.abort();
     if (frame !== 0) cancelAnimationFrame(frame);
     root.replaceChildren();

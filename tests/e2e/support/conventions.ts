@@ -65,9 +65,13 @@ export async function panelSnapshot(scope: Scope): Promise<PanelSnapshot> {
       values[field.name] = field.value;
       labels[field.name] = field.labels?.[0]?.textContent?.trim() ?? '';
     }
+    // The panel's conventions and the copy-as-code target (not the teaching tools' or the data feature's choices).
+    const isSetting = (name: string) => !/^(turn|show|data|convert|timeline)\./.test(name);
     const settings: Record<string, string> = {};
-    for (const control of root.querySelectorAll<HTMLSelectElement>('select')) settings[control.name] = control.value;
-    for (const control of root.querySelectorAll<HTMLInputElement>('input[type="radio"]:checked')) settings[control.name] = control.value;
+    for (const control of root.querySelectorAll<HTMLSelectElement>('select')) if (isSetting(control.name)) settings[control.name] = control.value;
+    for (const control of root.querySelectorAll<HTMLInputElement>('input[type="radio"]:checked')) {
+      if (isSetting(control.name)) settings[control.name] = control.value;
+    }
     return { values, labels, settings };
   });
 }
