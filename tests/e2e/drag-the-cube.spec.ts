@@ -114,3 +114,25 @@ test('while dragging the arcball circle is drawn; after the drag it is not', asy
   await expect.poll(() => arcballCircleContrast(canvas)).toBeLessThan(5);
   await expectRotation(page, afterDrag(d), 1e-12);
 });
+
+test.describe('the forms during a drag', () => {
+  test('the forms in the window follow every move; those out of it catch up when the drag ends', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await openApp(page);
+    const euler = field(page, 'euler.theta'); // a sideways drag turns about the screen's y
+    const matrix = field(page, 'matrix.r11');
+    // On a desktop the Euler form is beside the cube and the matrix form below the window.
+    await expect(euler).toBeInViewport();
+    await expect(matrix).not.toBeInViewport();
+    await drag(page, cubeCanvas(page), [-0.3, 0], [0.3, 0], { release: false });
+    await expect(cubeView(page)).not.toHaveAttribute('data-quaternion', '1,0,0,0');
+    await expect(euler).not.toHaveValue('0');
+    await expect(matrix).toHaveValue('1'); // not rendered for nobody
+    await page.mouse.up();
+    await expect(matrix).not.toHaveValue('1');
+    // A turn about the screen's y: r11 = cos(angle), the Euler form's second angle the same turn.
+    const q = (await cubeView(page).getAttribute('data-quaternion'))!.split(',').map(Number);
+    const r11 = 1 - 2 * (q[2]! ** 2 + q[3]! ** 2);
+    await expect(matrix).toHaveValue(String(Number(r11.toFixed(6))));
+  });
+});
