@@ -167,8 +167,12 @@ describe('reading and showing Euler angles in every sequence', () => {
           const q = eulerForm.read(typed, c, [0, 0, 0]).rotation;
           expect(rotationAngle(q, sequenceQuat([a, b, g], sequence))).toBeLessThanOrEqual(1e-14);
           const shown = eulerForm.show(q, c);
-          // Back as typed: the first solution is the one in the principal ranges.
-          expect(largestDifference(shown, typed)).toBeLessThanOrEqual(1e-12 / unit);
+          // Back as typed: the first solution is the one in the principal ranges,
+          // where ±180° are the same angle (an outer angle a hair under 180° may come back as −180°).
+          const toDeg = units === 'deg' ? 1 : 1 / DEG;
+          for (const [i, angle] of shown.entries()) {
+            expect(angleGap(angle * toDeg, typed[i]! * toDeg)).toBeLessThanOrEqual(1e-12 / DEG);
+          }
         }),
         { numRuns: 100 },
       );
