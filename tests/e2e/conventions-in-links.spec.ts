@@ -182,12 +182,13 @@ test.describe('links written by the app', () => {
       await openFresh(page, '#q=0.3,-0.2,0.8,0.45');
       await change(page);
       await expect.poll(() => fragmentParams(page.url()).length).toBeGreaterThan(1);
-      const seen = await panelSnapshot(page);
-      const held = await cubeView(page).getAttribute('data-quaternion');
       await page.getByRole('button', { name: 'Copy link' }).click();
       await expect(page.getByRole('status').filter({ hasText: 'Link copied' })).toBeVisible();
       const link = await readClipboard(page);
-      expect(new URL(link).hash).toBe(new URL(page.url()).hash);
+      // The address bar follows at most every 250 ms (browsers throttle replaceState); the copied link is current.
+      await expect.poll(() => new URL(page.url()).hash).toBe(new URL(link).hash);
+      const seen = await panelSnapshot(page);
+      const held = await cubeView(page).getAttribute('data-quaternion');
 
       // Another visitor: nothing remembered.
       await page.evaluate(() => localStorage.clear());

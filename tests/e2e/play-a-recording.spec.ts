@@ -130,8 +130,9 @@ test.describe('playing a recording', () => {
     await openRecording(page);
     await slider(page).fill('2');
     await letTimePass(page, 300);
-    expect(new URL(page.url()).hash).toMatch(/&row=2(&|$)/);
-    expect(new URL(page.url()).hash).not.toMatch(/qw|0\.5,0\.5/);
+    // location.href, not page.url(): Playwright may learn of a replaceState a moment late.
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/&row=2(&|$)/);
+    expect(await page.evaluate(() => location.hash)).not.toMatch(/qw|0\.5,0\.5/);
 
     // A link with a row, while the data is loaded: that row (its rotation wins over the link's q).
     await page.goto('./#q=1,0,0,0&row=1');
