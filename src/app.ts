@@ -96,7 +96,7 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
       disposers.push(connectCodeExport(codeRoot, store, conventions, { dragging }));
     }
   }
-  const view = connectView(options.viewRoot, store, { readonly });
+  const view = connectView(options.viewRoot, store, { readonly, withForms: options.panelRoot !== undefined });
   disposers.push(view.dispose);
   /** A drag, a burst of keys: one undo step, and the rotation said once it ends. */
   const gesture = (active: boolean) => {

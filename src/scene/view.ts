@@ -33,12 +33,17 @@ export const READONLY_VIEW_NAME = 'Cube view (read-only)';
 export const VIEW_ROLE_DESCRIPTION = '3D rotation control';
 export const VIEW_HELP = 'Drag to turn it, or use the arrow keys: 5° a press, 1° with Shift.';
 export const READONLY_VIEW_HELP = 'It shows the rotation, and cannot be turned here.';
-export const NO_WEBGL_MESSAGE =
-  'The cube cannot be drawn here: this browser has no WebGL. The rotation still works, and the forms still convert it.';
+export const NO_WEBGL_MESSAGE = 'The cube cannot be drawn here: this browser has no WebGL.';
+/** Added where a panel is shown with the view (not in ?embed, nor in an element without `panel`). */
+export const NO_WEBGL_FORMS_MESSAGE = 'The forms still convert the rotation.';
 
 let nextId = 0;
 
-export function connectView(container: HTMLElement, store: RotationStore, { readonly = false } = {}): CubeView {
+export function connectView(
+  container: HTMLElement,
+  store: RotationStore,
+  { readonly = false, withForms = false } = {},
+): CubeView {
   const controller = new AbortController();
   const surface = document.createElement('div');
   surface.className = 'arcball-canvas';
@@ -57,7 +62,7 @@ export function connectView(container: HTMLElement, store: RotationStore, { read
   const circles = createArcballCircles();
   const message = document.createElement('p');
   message.className = 'view-message';
-  message.textContent = NO_WEBGL_MESSAGE;
+  message.textContent = withForms ? `${NO_WEBGL_MESSAGE} ${NO_WEBGL_FORMS_MESSAGE}` : NO_WEBGL_MESSAGE;
   message.hidden = true;
   surface.append(...labels.elements, ...bodyLabels.elements, circles.element, message, description);
   container.append(surface);

@@ -18,7 +18,7 @@ test.beforeEach(async ({ page }) => {
 test('the app says WebGL is unavailable, and every form still converts', async ({ page }) => {
   await page.goto('./#euler=0,0,90');
   await expect(cubeView(page).getByText(MESSAGE)).toBeVisible();
-  await expect(cubeView(page).getByText(MESSAGE)).toContainText('the forms still convert');
+  await expect(cubeView(page).getByText(MESSAGE)).toContainText('The forms still convert the rotation.');
   for (const id of FORM_IDS) await expect(form(page, id)).toBeVisible();
   await expectFields(page, { quat: ['0.707107', '0', '0', '0.707107'] });
 
@@ -37,12 +37,15 @@ test('the app says WebGL is unavailable, and every form still converts', async (
 test('?embed and a plain <arcball-viewer> say it too, and keep data-quaternion', async ({ page }) => {
   await page.goto('./?embed#q=0,1,0,0');
   await expect(cubeView(page).getByText(MESSAGE)).toBeVisible();
+  // There are no forms here, so the message does not promise them.
+  await expect(cubeView(page).getByText(MESSAGE)).not.toContainText('forms');
   await expect(cubeView(page)).toHaveAttribute('data-quaternion', '0,1,0,0');
 
   await serveHostPage(page, 'no-webgl.html', elementHostHtml('<arcball-viewer id="a" euler="0,0,90"></arcball-viewer>'));
   await page.goto('./no-webgl.html');
   const viewer = page.locator('#a');
   await expect(viewer.getByText(MESSAGE)).toBeVisible();
+  await expect(viewer.getByText(MESSAGE)).not.toContainText('forms');
   await expect.poll(() => readQuaternion(viewer.locator('[data-quaternion]'))).toBeSameRotation([Math.SQRT1_2, 0, 0, Math.SQRT1_2], 1e-15);
   await page.evaluate(() => {
     (document.querySelector('#a') as HTMLElement & { quaternion: number[] }).quaternion = [0, 0, 1, 0];
