@@ -153,7 +153,9 @@ export function rotationError(m: Mat3): RangeError {
     b * b + e * e + h * h, b * c + e * f + h * i,
     c * c + f * f + i * i,
   ];
-  return notARotation(gram, a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g));
+  // Lengths by hypot: the squared length of a column of 1e200s overflows to Infinity.
+  const lengths = [Math.hypot(a, d, g), Math.hypot(b, e, h), Math.hypot(c, f, i)];
+  return notARotation(gram, lengths, a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g));
 }
 
 /** 6 digits, or 12 where 6 would show a length just outside the tolerance as "1.00000" (instead of 1). */
@@ -162,7 +164,7 @@ function lengthText(length: number): string {
   return Number(short) === 1 ? length.toPrecision(12) : short;
 }
 
-function notARotation(gram: readonly number[], det: number): RangeError {
+function notARotation(gram: readonly number[], lengths: readonly number[], det: number): RangeError {
   // gram = [g11, g12, g13, g22, g23, g33]: the worst deviation from I, named by the columns involved.
   const entries = [[1, 1], [1, 2], [1, 3], [2, 2], [2, 3], [3, 3]] as const;
   let worst = 0;
@@ -179,7 +181,7 @@ function notARotation(gram: readonly number[], det: number): RangeError {
     const value = gram[worst]!;
     const where =
       r === c
-        ? `column ${r} has length ${lengthText(Math.sqrt(value))} instead of 1`
+        ? `column ${r} has length ${lengthText(lengths[r - 1]!)} instead of 1`
         : `columns ${r} and ${c} are not perpendicular (dot product ${value.toPrecision(6)})`;
     return new RangeError(`This matrix is not a rotation: its columns must be perpendicular unit vectors, but ${where}.`);
   }
