@@ -27,6 +27,22 @@ test('axe: a recording loaded (timeline, plots, conversion) and a file with refu
   expect(await axeViolations(page), 'refused rows listed').toEqual([]);
 });
 
+/** Labels whose checkbox is not on the line where their words start (the words wrapped below it as a whole). */
+function checkboxesApartFromTheirWords(page: Page): Promise<string[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll('main label')].flatMap((label) => {
+      const box = label.querySelector('input[type="checkbox"]');
+      const words = [...label.childNodes].find((n) => n.nodeType === Node.TEXT_NODE && n.textContent!.trim() !== '');
+      if (!box || !words || label.getClientRects().length === 0) return [];
+      const range = document.createRange();
+      range.selectNodeContents(words);
+      const firstLine = range.getClientRects()[0];
+      const b = box.getBoundingClientRect();
+      return firstLine && (firstLine.top >= b.bottom || firstLine.bottom <= b.top) ? [label.textContent!.trim()] : [];
+    }),
+  );
+}
+
 const BOXES = [
   'h1', '.hint', '.arcball-view', 'main input', 'main select', 'main button', 'main textarea', '.setting-legend',
   'fieldset.setting label', '.note', '.data-summary', '.data-refused li', '.timeline h2', '.timeline-position',
@@ -38,8 +54,10 @@ for (const { name, width, height } of VIEWPORTS) {
     test.setTimeout(60_000);
     await page.setViewportSize({ width, height });
     await openRecording(page);
+    await page.locator('[name="convert.form"]').selectOption('euler'); // shows "Unwrap the angles"
     expect(await sidewaysScroll(page), 'the page scrolls sideways by').toBeLessThanOrEqual(0);
     expect(await overlappingPairs(page, BOXES)).toEqual([]);
+    expect(await checkboxesApartFromTheirWords(page), 'checkboxes alone on a line, their words below').toEqual([]);
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     const stops = await tabThrough(page, 250);
     const hidden = stops.filter((s) => !s.inViewport || !s.uncovered).map((s) => `${s.what}${s.inViewport ? '' : ' out of view'}${s.uncovered ? '' : ' covered'}`);

@@ -184,7 +184,7 @@ export function connectDataPanel(
   const outSequenceLabel = labelled('Euler sequence', outSequence);
   const outMeaningLabel = labelled('Matrix meaning', outMeaning);
   const outSignsLabel = labelled('Quaternion signs', outSigns);
-  const unwrapLabel = element('label', { class: 'setting' }, unwrap, ' Unwrap the angles (no jumps from 180° to −180°)');
+  const unwrapLabel = element('label', { class: 'setting setting-check' }, unwrap, ' Unwrap the angles (no jumps from 180° to −180°)');
   const download = element('button', { type: 'button' }, 'Download CSV');
   const convertStatus = element('p', { class: 'form-status', role: 'status' });
   const convertGroup = element(
