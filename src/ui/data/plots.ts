@@ -15,6 +15,7 @@ import { yieldToEventLoop, type PlotData } from '../../data';
 import { eulerAngleNames, eulerAxisNames } from '../../text/eulerForm';
 import { element } from '../dom';
 import { decimate } from './decimate';
+import { magnitudeRange, paddedRange } from './plotRanges';
 
 export interface Plots {
   /** Draws `data` over `x` (the time, or the row numbers when the time cannot be played by). */
@@ -42,22 +43,6 @@ interface Curve {
   readonly label: string;
   readonly color: string;
   readonly values: Float64Array;
-}
-
-/** The smallest and largest value of the curves (NaN left out), 5 % wider; [−1, 1] when there is none. */
-function padded(curves: readonly Float64Array[]): [number, number] {
-  let min = Infinity;
-  let max = -Infinity;
-  for (const curve of curves) {
-    for (let i = 0; i < curve.length; i++) {
-      const v = curve[i]!;
-      if (v < min) min = v;
-      if (v > max) max = v;
-    }
-  }
-  if (!(min <= max)) return [-1, 1];
-  const pad = max > min ? (max - min) * 0.05 : Math.max(1, Math.abs(max)) * 0.05;
-  return [min - pad, max + pad];
 }
 
 export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Plots {
@@ -230,13 +215,13 @@ export function connectPlots(root: HTMLElement, onSeek: (x: number) => void): Pl
           `Euler angles ${data.sequence} (${unit}, unwrapped)`,
           [0, 1, 2].map((i) => ({ label: `${names[i]} about ${axes[i]}`, color: XYZ[i]!, values: data.euler[i]! })),
           unit,
-          padded(data.euler),
+          paddedRange(data.euler),
         ],
         [
           'Angular speed',
           [{ label: `${unit} per ${xIsTime ? 'unit of time' : 'row'}`, color: INK, values: data.speed }],
           `${unit}/${xIsTime ? 's' : 'row'}`,
-          padded([data.speed]),
+          magnitudeRange(data.speed),
         ],
       ];
       for (const [title, curves, yLabel, yRange] of specs) {
