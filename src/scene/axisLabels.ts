@@ -140,7 +140,7 @@ export interface BodyAxisLabels {
   /**
    * Puts x′, y′, z′ beyond the tips of the cube's axes for a cube drawn at `rotation` in a view of this size (CSS px),
    * each only where it covers no part of the cube (as the world letters never do) and none of the `occupied` boxes
-   * (the world letters, the legend); all hidden unless `shown`.
+   * (the world letters, the legend, what the page puts over the view); all hidden unless `shown`.
    */
   update(rotation: Quat, shown: boolean, width: number, height: number, occupied: readonly Box[]): void;
 }

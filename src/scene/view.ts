@@ -16,7 +16,7 @@ import type { RotationStore } from '../store';
 import type { MotionTurn } from '../ui/motion';
 import type { TeachingView, ViewOverlays } from '../ui/teaching';
 import { formatNumberList } from '../text/numbers';
-import { createAxisLabels, createBodyAxisLabels } from './axisLabels';
+import { createAxisLabels, createBodyAxisLabels, type Box } from './axisLabels';
 import { rotationInWords } from './rotationWords';
 import { holdSharedRenderer } from './sharedRenderer';
 
@@ -77,6 +77,19 @@ export function connectView(
   let turn: MotionTurn | undefined;
   let overlays: ViewOverlays = { rotationAxis: false, bodyAxes: true };
 
+  /** What the cube's letters keep off: the world letters, the legend, and what the page puts over the view. */
+  let keepOff: readonly Box[] = [];
+  /** The boxes of the container's children marked `data-over-view` (the embed's "Open full view"), read at a resize. */
+  const boxesOverView = (): Box[] => {
+    const origin = surface.getBoundingClientRect();
+    return [...container.querySelectorAll<HTMLElement>(':scope > [data-over-view]')]
+      .filter((el) => !el.hidden)
+      .map((el) => {
+        const r = el.getBoundingClientRect();
+        return { left: r.left - origin.left, top: r.top - origin.top, width: r.width, height: r.height };
+      });
+  };
+
   const draw = () => {
     frame = 0;
     const rotation = shownRotation ?? store.get();
@@ -90,6 +103,7 @@ export function connectView(
       laidOut = size;
       labels.layout(cssWidth, cssHeight);
       circles.layout(cssWidth, cssHeight);
+      keepOff = [...labels.occupied, ...boxesOverView()];
     }
     const dpr = window.devicePixelRatio || 1;
     const width = Math.max(1, Math.round(cssWidth * dpr));
@@ -100,7 +114,7 @@ export function connectView(
       surface.classList.toggle('view-no-webgl', unavailable);
     }
     labels.setBodyAxes(overlays.bodyAxes);
-    bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight, labels.occupied);
+    bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight, keepOff);
   };
   const invalidate = () => {
     if (frame === 0) frame = requestAnimationFrame(draw);

@@ -128,6 +128,23 @@ test.describe('?embed', () => {
     await full.close();
   });
 
+  test('in a 160 px frame the cube\'s letters x′ y′ z′ keep off the "Open full view" link', async ({ page }) => {
+    await page.setViewportSize({ width: 160, height: 160 });
+    // A half turn about z: y′ points down, to where the link sits (the example page's small frame).
+    await page.goto('./?embed&readonly#axisAngle=0,0,1,180');
+    await expect(cubeView(page)).toHaveAttribute('data-quaternion', /^\S+$/);
+    const link = await fullViewLink(page).boundingBox();
+    expect(link).not.toBeNull();
+    await expect(cubeView(page).getByText('x′', { exact: true })).toBeVisible();
+    for (const name of ['x′', 'y′', 'z′']) {
+      const letter = cubeView(page).getByText(name, { exact: true });
+      if (!(await letter.isVisible())) continue;
+      const box = (await letter.boundingBox())!;
+      const apart = box.x + box.width <= link!.x || link!.x + link!.width <= box.x || box.y + box.height <= link!.y || link!.y + link!.height <= box.y;
+      expect(apart, `${name} at ${JSON.stringify(box)} under the link at ${JSON.stringify(link)}`).toBe(true);
+    }
+  });
+
   test('?embed#euler=30,20,10 shows that rotation', async ({ page }) => {
     await page.goto('./?embed#euler=30,20,10');
     await expectRotation(cubeView(page), eulerDegToQuat(30, 20, 10));
