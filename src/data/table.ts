@@ -177,9 +177,7 @@ export function createTableReader(layout: TableLayout, options: TableReaderOptio
       }
       if (!done) {
         const fieldStart = p;
-        let quoted = false;
         if (p < end && b[p] === QUOTE) {
-          quoted = true;
           p++;
           while (p < end) {
             if (b[p] === QUOTE) {
@@ -204,10 +202,7 @@ export function createTableReader(layout: TableLayout, options: TableReaderOptio
           if (ch === SPACE || ch === CR || (ch === TAB && !tabs)) fieldEnd--;
           else break;
         }
-        if (c < columnCount && fieldError === '') {
-          if (fieldEnd === fieldStart && !quoted) fieldError = `${columnLabel(c)} is empty.`;
-          else values[base + c] = slowField(b, fieldStart, fieldEnd, c);
-        }
+        if (c < columnCount && fieldError === '') values[base + c] = slowField(b, fieldStart, fieldEnd, c);
       }
       c++;
       if (spaces) {
