@@ -9,7 +9,7 @@
  */
 
 import { quatToMatrix, type Quat } from '../math';
-import { coversCube, projectToView, VIEW_HALF_EXTENT, WORLD_AXIS_LENGTH } from './cubeScene';
+import { coversCubeAt, projectToView, VIEW_HALF_EXTENT, WORLD_AXIS_LENGTH } from './cubeScene';
 
 /**
  * How far from the centre the cube and its own axes can reach on screen, in units of R: the axes' tips (length 0.95
@@ -180,7 +180,7 @@ export function createBodyAxisLabels(): BodyAxisLabels {
           const inView = points.every(([x, y]) => x >= 0 && y >= 0 && x <= width && y <= height);
           const box = { left: px - halfW, top: py - halfH, width: 2 * halfW, height: 2 * halfH };
           const clear = inView && !occupied.some((other) => overlaps(box, other));
-          if (clear && !points.some(([x, y]) => coversCube(rotation, x, y, width, height))) {
+          if (clear && !points.some(([x, y]) => coversCubeAt(m, x, y, width, height))) {
             style = `${font}|${Math.round(px - halfW)}|${Math.round(py - halfH)}`;
           }
         }

@@ -35,7 +35,7 @@ import {
   SRGBColorSpace,
   type Texture,
 } from 'three';
-import { quatNormalize, quatToMatrix, type Quat } from '../math';
+import { quatNormalize, quatToMatrix, type Mat3, type Quat } from '../math';
 import { AXIS_COLORS, MAX_OVERLAY_INDICES, MAX_OVERLAY_VERTICES, TriangleWriter, writeOverlays } from './overlays';
 import type { MotionTurn } from '../ui/motion';
 import type { ViewOverlays } from '../ui/teaching';
@@ -84,9 +84,13 @@ export function projectToView(p: readonly [number, number, number], width: numbe
 
 /** Whether the cube (the unit cube turned by `rotation`) is seen at the view's point (x, y), CSS px from top left. */
 export function coversCube(rotation: Quat, x: number, y: number, width: number, height: number): boolean {
+  return coversCubeAt(quatToMatrix(rotation), x, y, width, height);
+}
+
+/** coversCube for the cube turned by the rotation matrix `m` (row-major), for callers that have it already. */
+export function coversCubeAt(m: Mat3, x: number, y: number, width: number, height: number): boolean {
   const perUnit = Math.min(width, height) / 2 / VIEW_HALF_EXTENT;
   // The ray from the camera through the point's spot at depth 0, in the cube's coordinates: m^T · (origin, direction).
-  const m = quatToMatrix(rotation);
   const world = [(x - width / 2) / perUnit, (height / 2 - y) / perUnit, -CAMERA_DISTANCE];
   const eye = [m[6] * CAMERA_DISTANCE, m[7] * CAMERA_DISTANCE, m[8] * CAMERA_DISTANCE];
   const dir = [0, 1, 2].map((j) => m[j]! * world[0]! + m[3 + j]! * world[1]! + m[6 + j]! * world[2]!);
