@@ -35,7 +35,10 @@ const POWER_HI_LO = new Float64Array(MAX_POWER - MIN_POWER + 1);
 
 const bitsF64 = new Float64Array(1);
 const bitsU32 = new Uint32Array(bitsF64.buffer);
-/** Whether the platform stores float64 little-endian (every browser and Node on x86 and ARM); else the fast paths are off. */
+/**
+ * Whether the platform stores float64 little-endian (every browser and Node on x86 and ARM). Only the writer needs it
+ * (writeShortest reads x's bits through bitsU32; elsewhere it falls back to String()); the reader never uses these views.
+ */
 const LITTLE_ENDIAN = ((): boolean => {
   bitsF64[0] = 1; // 0x3FF00000_00000000
   return bitsU32[1] === 0x3ff00000;
@@ -215,7 +218,7 @@ export function scanDecimal(bytes: Uint8Array, start: number, end: number, out: 
     out[at] = negative ? -0 : 0;
     return i;
   }
-  if (extra > 0 || !LITTLE_ENDIAN) {
+  if (extra > 0) {
     out[at] = Number(asciiText(bytes, start, i));
     return i;
   }
