@@ -71,11 +71,14 @@ export function connectView(
   let cssHeight = 0;
   let laidOut = '';
   let described = '';
+  /** The store's rotation the description was made for: made again only when that changes (not as Play moves). */
+  let describedFor: Quat | undefined;
   let frame = 0;
   /** What an animation draws instead of the store's rotation. */
   let shownRotation: Quat | undefined;
   let turn: MotionTurn | undefined;
   let overlays: ViewOverlays = { rotationAxis: false, bodyAxes: true };
+  labels.setBodyAxes(overlays.bodyAxes);
 
   /** What the cube's letters keep off: the world letters, the legend, and what the page puts over the view. */
   let keepOff: readonly Box[] = [];
@@ -92,11 +95,15 @@ export function connectView(
 
   const draw = () => {
     frame = 0;
-    const rotation = shownRotation ?? store.get();
+    const stored = store.get();
+    const rotation = shownRotation ?? stored;
     if (shownRotation) container.dataset['shownQuaternion'] = formatNumberList(shownRotation);
     else delete container.dataset['shownQuaternion'];
-    const words = `${rotationInWords(store.get())}. ${readonly ? READONLY_VIEW_HELP : VIEW_HELP}`;
-    if (words !== described) description.textContent = described = words;
+    if (!describedFor || !sameQuat(stored, describedFor)) {
+      describedFor = stored;
+      const words = `${rotationInWords(stored)}. ${readonly ? READONLY_VIEW_HELP : VIEW_HELP}`;
+      if (words !== described) description.textContent = described = words;
+    }
     if (cssWidth === 0 || cssHeight === 0) return;
     const size = `${cssWidth}×${cssHeight}`;
     if (size !== laidOut) {
@@ -113,7 +120,6 @@ export function connectView(
       message.hidden = !unavailable;
       surface.classList.toggle('view-no-webgl', unavailable);
     }
-    labels.setBodyAxes(overlays.bodyAxes);
     bodyLabels.update(rotation, overlays.bodyAxes && !unavailable, cssWidth, cssHeight, keepOff);
   };
   const invalidate = () => {
@@ -164,6 +170,7 @@ export function connectView(
     setOverlays(next) {
       if (sameOverlays(overlays, next)) return;
       overlays = next;
+      labels.setBodyAxes(overlays.bodyAxes);
       invalidate();
     },
     dispose() {
@@ -178,6 +185,10 @@ export function connectView(
       delete container.dataset['animating'];
     },
   };
+}
+
+function sameQuat(a: Quat, b: Quat): boolean {
+  return a === b || a.every((v, i) => Object.is(v, b[i]));
 }
 
 function sameOverlays(a: ViewOverlays, b: ViewOverlays): boolean {
