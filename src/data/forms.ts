@@ -89,14 +89,19 @@ export function withTimeColumn(spec: ColumnSpec, timeColumn: number | null, colu
 
 const isColumn = (c: unknown, columnCount: number): boolean => Number.isInteger(c) && (c as number) >= 0 && (c as number) < columnCount;
 
+/** Throws RangeError unless `form` is one of DATA_FORMS. */
+function requireForm(form: DataForm): void {
+  if (!(DATA_FORMS as readonly string[]).includes(form)) {
+    throw new RangeError(`"${String(form)}" is not a form; choose one of ${DATA_FORMS.join(', ')}.`);
+  }
+}
+
 /**
  * Throws RangeError, with a message for the user, unless `spec` fits a file of `columnCount` columns: a known form,
  * as many distinct columns as it needs, a time column that is not one of them, and a known sequence and units.
  */
 export function requireColumnSpec(spec: ColumnSpec, columnCount: number): void {
-  if (!(DATA_FORMS as readonly string[]).includes(spec.form)) {
-    throw new RangeError(`"${String(spec.form)}" is not a form; choose one of ${DATA_FORMS.join(', ')}.`);
-  }
+  requireForm(spec.form);
   const width = FORM_WIDTH[spec.form];
   if (columnCount < width + (spec.timeColumn === null ? 0 : 1)) {
     throw new RangeError(
@@ -119,7 +124,7 @@ export function requireColumnSpec(spec: ColumnSpec, columnCount: number): void {
 }
 
 /** Throws RangeError unless the sequence, units and matrix meaning are known values. */
-export function requireSettings(spec: Pick<ColumnSpec, 'sequence' | 'units' | 'matrixMeaning'>): void {
+function requireSettings(spec: Pick<ColumnSpec, 'sequence' | 'units' | 'matrixMeaning'>): void {
   if (!EULER_SEQUENCES.includes(spec.sequence)) {
     throw new RangeError(`"${String(spec.sequence)}" is not an Euler sequence; use one of ${EULER_SEQUENCES.join(', ')}.`);
   }
@@ -131,9 +136,7 @@ export function requireSettings(spec: Pick<ColumnSpec, 'sequence' | 'units' | 'm
 
 /** Throws RangeError unless `spec` is a valid output spec. */
 export function requireOutputSpec(spec: OutputSpec): void {
-  if (!(DATA_FORMS as readonly string[]).includes(spec.form)) {
-    throw new RangeError(`"${String(spec.form)}" is not a form; choose one of ${DATA_FORMS.join(', ')}.`);
-  }
+  requireForm(spec.form);
   requireSettings(spec);
   if (spec.quatSigns !== 'asRead' && spec.quatSigns !== 'positive' && spec.quatSigns !== 'continuous') {
     throw new RangeError('Quaternion signs must be asRead, positive or continuous.');
