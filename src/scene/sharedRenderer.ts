@@ -163,22 +163,29 @@ function copyCanvas(h: Holder): { canvas: HTMLCanvasElement; context: CanvasRend
   return h.copy;
 }
 
-/** The owner's frame: straight into the renderer's canvas, sized to the view. */
-function drawOwned(g: Gpu, h: Holder, state: ViewDrawState): void {
+/** Renders the cube at `state` into the bottom left state.width × state.height of the renderer's drawing buffer. */
+function renderAt(g: Gpu, state: ViewDrawState): void {
   const { renderer, cubeScene } = g;
   const { width, height } = state;
-  const canvas = renderer.domElement;
-  if (canvas.width !== width || canvas.height !== height) renderer.setSize(width, height, false);
   renderer.setViewport(0, 0, width, height);
   renderer.setScissor(0, 0, width, height);
   cubeScene.prepare(state);
   renderer.render(cubeScene.scene, cubeScene.camera);
+}
+
+/** The owner's frame: straight into the renderer's canvas, sized to the view. */
+function drawOwned(g: Gpu, h: Holder, state: ViewDrawState): void {
+  const { renderer } = g;
+  const { width, height } = state;
+  const canvas = renderer.domElement;
+  if (canvas.width !== width || canvas.height !== height) renderer.setSize(width, height, false);
+  renderAt(g, state);
   show(h, canvas);
 }
 
 /** A sharing view's frame: drawn in the renderer's canvas (off the page), then copied into the view's own. */
 function drawCopied(g: Gpu, h: Holder, state: ViewDrawState): void {
-  const { renderer, cubeScene } = g;
+  const { renderer } = g;
   const { width, height } = state;
   const source = renderer.domElement;
   if (source.parentNode) source.remove();
@@ -186,10 +193,7 @@ function drawCopied(g: Gpu, h: Holder, state: ViewDrawState): void {
   if (source.width < width || source.height < height) {
     renderer.setSize(Math.max(source.width, width), Math.max(source.height, height), false);
   }
-  renderer.setViewport(0, 0, width, height);
-  renderer.setScissor(0, 0, width, height);
-  cubeScene.prepare(state);
-  renderer.render(cubeScene.scene, cubeScene.camera);
+  renderAt(g, state);
   const target = copyCanvas(h);
   if (target.canvas.width !== width || target.canvas.height !== height) {
     target.canvas.width = width;
@@ -202,12 +206,17 @@ function drawCopied(g: Gpu, h: Holder, state: ViewDrawState): void {
   show(h, target.canvas);
 }
 
+/** The holder's frame, as its mode shows it: owned while it is the only view, copied while it shares. */
+function drawFrame(g: Gpu, h: Holder, state: ViewDrawState): void {
+  if (soleHolder() === h) drawOwned(g, h, state);
+  else drawCopied(g, h, state);
+}
+
 /** Draws the holder's last frame again the way its new mode shows it (a switch), or asks it to draw. */
 function redrawForSwitch(h: Holder): void {
   const g = gpu;
   if (g && !g.lost && h.last) {
-    if (soleHolder() === h) drawOwned(g, h, h.last);
-    else drawCopied(g, h, h.last);
+    drawFrame(g, h, h.last);
   } else {
     // Nothing to draw now: never leave the renderer's canvas in a view that no longer owns it.
     if (soleHolder() !== h) show(h, copyCanvas(h).canvas);
@@ -249,8 +258,7 @@ export function holdSharedRenderer(slot: HTMLElement, redraw: () => void): Share
         waiting.add(holder);
         return 'waiting';
       }
-      if (soleHolder() === holder) drawOwned(g, holder, state);
-      else drawCopied(g, holder, state);
+      drawFrame(g, holder, state);
       holder.last = state;
       return 'drawn';
     },
