@@ -184,7 +184,7 @@ export function createDataHost(post: Post): DataHost {
         layout,
         spec,
         summary,
-        summaryText: summaryText(summary, spec.form === 'quat-wxyz' || spec.form === 'quat-xyzw'),
+        summaryText: summaryText(summary),
         timeName,
         time,
         quaternions,

@@ -229,11 +229,12 @@ export function readRotations(table: NumberTable, spec: ColumnSpec, mode: Refusa
 }
 
 /** "N rows read, M refused", as the Data region's status says it, then what else the user should know. */
-export function summaryText(summary: ReadSummary, quaternionForm: boolean): string {
+export function summaryText(summary: ReadSummary): string {
   const rows = (n: number): string => `${n} ${n === 1 ? 'row' : 'rows'}`;
   const parts = [`${rows(summary.rowCount)} read, ${summary.refusedCount} refused.`];
   if (summary.stoppedAt !== null) parts.push(`Stopped at line ${summary.stoppedAt.line}: ${summary.stoppedAt.reason}`);
-  if (quaternionForm && summary.nonUnitCount > 0) {
+  // nonUnitCount is counted only in the quaternion forms (0 in the others).
+  if (summary.nonUnitCount > 0) {
     parts.push(
       `${summary.nonUnitCount} of the quaternions ${summary.nonUnitCount === 1 ? 'was' : 'were'} not unit (|‖q‖ − 1| > 1e-6) and ${summary.nonUnitCount === 1 ? 'was' : 'were'} normalized; that often means a wrong column order.`,
     );

@@ -160,16 +160,15 @@ describe('rows the core refuses', () => {
 });
 
 describe('the summary', () => {
-  it.each<[string, Parameters<typeof summaryText>[0], boolean, string]>([
-    ['plain', { rowCount: 3, refused: [], refusedCount: 0, stoppedAt: null, nonUnitCount: 0, timeDecreases: 0, lineCount: 4 }, true, '3 rows read, 0 refused.'],
-    ['one row', { rowCount: 1, refused: [], refusedCount: 2, stoppedAt: null, nonUnitCount: 0, timeDecreases: 0, lineCount: 4 }, false, '1 row read, 2 refused.'],
+  it.each<[string, Parameters<typeof summaryText>[0], string]>([
+    ['plain', { rowCount: 3, refused: [], refusedCount: 0, stoppedAt: null, nonUnitCount: 0, timeDecreases: 0, lineCount: 4 }, '3 rows read, 0 refused.'],
+    ['one row', { rowCount: 1, refused: [], refusedCount: 2, stoppedAt: null, nonUnitCount: 0, timeDecreases: 0, lineCount: 4 }, '1 row read, 2 refused.'],
     [
       'stopped, not unit, time going back',
       { rowCount: 5, refused: [], refusedCount: 1, stoppedAt: { line: 7, reason: 'Column 2 is empty.' }, nonUnitCount: 2, timeDecreases: 1, lineCount: 7 },
-      true,
       '5 rows read, 1 refused. Stopped at line 7: Column 2 is empty. 2 of the quaternions were not unit (|‖q‖ − 1| > 1e-6) and were normalized; that often means a wrong column order. The time goes back at 1 row.',
     ],
-  ])('%s', (_, summary, quaternionForm, text) => {
-    expect(summaryText(summary, quaternionForm)).toBe(text);
+  ])('%s', (_, summary, text) => {
+    expect(summaryText(summary)).toBe(text);
   });
 });
