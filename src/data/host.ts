@@ -33,9 +33,9 @@ export interface DataHost {
 /** Bytes read at a time. */
 export const READ_CHUNK_BYTES = 2 << 20;
 /** Bytes the layout and the guess are taken from. */
-export const HEAD_BYTES = 256 << 10;
+const HEAD_BYTES = 256 << 10;
 /** Least time between two progress messages of a stage. */
-export const PROGRESS_INTERVAL_MS = 40;
+const PROGRESS_INTERVAL_MS = 40;
 
 class Cancelled extends Error {}
 
@@ -158,8 +158,8 @@ export function createDataHost(post: Post): DataHost {
   }
 
   async function columns(request: ColumnsRequest, context: JobContext): Promise<Loaded> {
-    if (loaded === null) throw new RangeError('There is no data yet: open a file or paste text first.');
-    return readColumns(loaded.table, loaded.layout, request.spec, request.onRefused, context, 0);
+    const data = requireLoaded();
+    return readColumns(data.table, data.layout, request.spec, request.onRefused, context, 0);
   }
 
   async function readColumns(
