@@ -52,6 +52,7 @@ const OUTER_PIVOT_LENGTH = 0.09;
 const NO_ANGLE = 1e-9;
 
 const SIDES = 6;
+/** cos and sin of 2πk/SIDES, k = 0 … SIDES − 1: the angles round every rod, cone and tube. */
 const SIDE_COS = Array.from({ length: SIDES }, (_, k) => Math.cos((2 * Math.PI * k) / SIDES));
 const SIDE_SIN = Array.from({ length: SIDES }, (_, k) => Math.sin((2 * Math.PI * k) / SIDES));
 /** Segments of a whole circle: a ring 0.7 R across deviates from its chords by under 0.2 px at R = 300 px. */
@@ -168,8 +169,7 @@ export class TriangleWriter {
     const start = this.vertexCount;
     for (const end of [a, b]) {
       for (let k = 0; k < SIDES; k++) {
-        const t = (2 * Math.PI * k) / SIDES;
-        const n = combine(u, Math.cos(t), w, Math.sin(t));
+        const n = combine(u, SIDE_COS[k]!, w, SIDE_SIN[k]!);
         this.vertex(combine(end, 1, n, radius), n, color);
       }
     }
@@ -185,8 +185,7 @@ export class TriangleWriter {
     const w = cross(along, u);
     const start = this.vertexCount;
     for (let k = 0; k < SIDES; k++) {
-      const t = (2 * Math.PI * k) / SIDES;
-      const radial = combine(u, Math.cos(t), w, Math.sin(t));
+      const radial = combine(u, SIDE_COS[k]!, w, SIDE_SIN[k]!);
       this.vertex(combine(base, 1, radial, radius), normalize(combine(radial, length, along, radius)), color);
     }
     const apex = this.vertex(tip, along, color);
