@@ -438,13 +438,13 @@ export function createCubeScene(): CubeScene {
       const targetKey = target ? target.join(',') : '';
       if (targetKey !== writtenTarget) {
         writtenTarget = targetKey;
-        if (target) ghostVertices = world.writeGhost(target);
+        if (target) {
+          ghostVertices = world.writeGhost(target);
+          const [tw, tx, ty, tz] = quatNormalize(target);
+          ghost.quaternion.set(tx, ty, tz, tw);
+        }
       }
       ghost.visible = target !== undefined;
-      if (target) {
-        const [tw, tx, ty, tz] = quatNormalize(target);
-        ghost.quaternion.set(tx, ty, tz, tw);
-      }
       world.geometry.setDrawRange(0, world.axisVertices + (target ? ghostVertices : 0));
 
       const aspect = width / height;
