@@ -36,7 +36,7 @@ import {
   type Texture,
 } from 'three';
 import { quatNormalize, quatToMatrix, type Mat3, type Quat } from '../math';
-import { AXIS_COLORS, MAX_OVERLAY_INDICES, MAX_OVERLAY_VERTICES, TriangleWriter, writeOverlays } from './overlays';
+import { AXIS_COLORS, MAX_OVERLAY_INDICES, MAX_OVERLAY_VERTICES, SUN_POSITION, TriangleWriter, writeOverlays } from './overlays';
 import type { MotionTurn } from '../ui/motion';
 import type { ViewOverlays } from '../ui/teaching';
 
@@ -354,7 +354,7 @@ export function createCubeScene(): CubeScene {
 
   scene.add(new AmbientLight(0xffffff, 1.9));
   const sun = new DirectionalLight(0xffffff, 1.3);
-  sun.position.set(1.5, 2, 3);
+  sun.position.set(...SUN_POSITION);
   scene.add(sun);
 
   const cube = new Group();

@@ -58,8 +58,10 @@ const SIDE_SIN = Array.from({ length: SIDES }, (_, k) => Math.sin((2 * Math.PI *
 /** Segments of a whole circle: a ring 0.7 R across deviates from its chords by under 0.2 px at R = 300 px. */
 const FULL_CIRCLE_SEGMENTS = 72;
 
-/** The sun's direction (cubeScene.ts puts a directional light at (1.5, 2, 3)); the rest is ambient. */
-const SUN: Vec3 = normalize([1.5, 2, 3]);
+/** Where the cube scene's directional light (the sun) is, shining towards the origin. */
+export const SUN_POSITION: Vec3 = [1.5, 2, 3];
+/** The sun's direction, for the shading baked into the overlays' colours; the rest is ambient. */
+const SUN: Vec3 = normalize(SUN_POSITION);
 const AMBIENT = 0.62;
 const DIFFUSE = 0.48;
 
