@@ -4,6 +4,7 @@
  */
 
 import { quatSlerp, type Quat } from '../../math';
+import { upperBound } from './decimate';
 
 export interface PlaybackSeries {
   readonly rowCount: number;
@@ -20,17 +21,9 @@ export function rowRotation(series: PlaybackSeries, row: number): Quat {
   return [q[o]!, q[o + 1]!, q[o + 2]!, q[o + 3]!];
 }
 
-/** The last row whose time is ≤ t (binary search; 0 before the first). `time` must not decrease. */
+/** The last row whose time is ≤ t (0 before the first, for NaN and for no rows). `time` must not decrease. */
 export function rowAtTime(time: Float64Array, t: number): number {
-  let lo = 0;
-  let hi = time.length - 1;
-  if (hi < 0 || !(t >= time[0]!)) return 0;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >>> 1;
-    if (time[mid]! <= t) lo = mid;
-    else hi = mid - 1;
-  }
-  return lo;
+  return Math.max(0, upperBound(time, t) - 1);
 }
 
 /** The index of the value nearest `value` in the non-decreasing `x` (the earlier one on a tie). */
