@@ -71,22 +71,17 @@ export function rowReader(spec: ColumnSpec): RowReader {
   const three = [0, 0, 0] as [number, number, number];
   switch (spec.form) {
     case 'quat-wxyz':
+    case 'quat-xyzw': {
+      // The columns of w, x, y, z (quat-xyzw's columns are x, y, z, w), chosen once here.
+      const [w, x, y, z] = spec.form === 'quat-wxyz' ? [c0, c1, c2, c3] : [c3, c0, c1, c2];
       return (v, b) => {
-        four[0] = v[b + c0]!;
-        four[1] = v[b + c1]!;
-        four[2] = v[b + c2]!;
-        four[3] = v[b + c3]!;
+        four[0] = v[b + w]!;
+        four[1] = v[b + x]!;
+        four[2] = v[b + y]!;
+        four[3] = v[b + z]!;
         return quatNormalize(four);
       };
-    case 'quat-xyzw':
-      // columns are x, y, z, w
-      return (v, b) => {
-        four[0] = v[b + c3]!;
-        four[1] = v[b + c0]!;
-        four[2] = v[b + c1]!;
-        four[3] = v[b + c2]!;
-        return quatNormalize(four);
-      };
+    }
     case 'euler': {
       const sequence = spec.sequence;
       return (v, b) => {
