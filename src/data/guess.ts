@@ -8,6 +8,7 @@ import { EULER_SEQUENCES, quatNorm, requireRotation, type EulerSequence, type Ma
 import type { AngleUnit, MatrixMeaning } from '../text/conventions';
 import { columnsFor, type ColumnSpec, type DataForm } from './forms';
 import type { TableLayout } from './layout';
+import { UNIT_TOLERANCE } from './rotations';
 
 export interface GuessDefaults {
   /** For Euler angles the names do not give a sequence for (the panel's sequence). */
@@ -63,7 +64,8 @@ export function nameKey(name: string): Name {
   return { key: text.replace(/[^a-z0-9]/g, ''), unit };
 }
 
-const TIME_KEYS = new Set(['t', 'time', 'times', 'timestamp', 'timestamps', 'stamp', 'ts', 'sec', 'secs', 'seconds', 'tsec', 'timesec', 'elapsed']);
+/** Time names the pattern below does not cover (it takes time, times, timestamp, timestamps, timesec, timems, …). */
+const TIME_KEYS = new Set(['t', 'stamp', 'ts', 'sec', 'secs', 'seconds', 'tsec', 'elapsed']);
 const isTimeKey = (key: string): boolean => TIME_KEYS.has(key) || /^time(stamp)?(s|sec|ms|us|ns)?$/.test(key);
 
 const QUAT_PREFIXED = /^(?:q|quat|quaternion|orientation|orient|rotation|rot|att|attitude)(w|x|y|z)$/;
@@ -270,12 +272,12 @@ function strictlyIncreasing(sample: Float64Array, columnCount: number, rows: num
   return true;
 }
 
-/** Whether every sampled row has unit (w, x, y, z) in these columns, within 1e-6. */
+/** Whether every sampled row has unit (w, x, y, z) in these columns, within UNIT_TOLERANCE (1e-6). */
 function unitQuaternions(sample: Float64Array, columnCount: number, rows: number, columns: readonly number[]): boolean {
   if (rows === 0) return false;
   for (let r = 0; r < rows; r++) {
     const q = columns.map((c) => at(sample, columnCount, r, c)) as unknown as [number, number, number, number];
-    if (!(Math.abs(quatNorm(q) - 1) <= 1e-6)) return false;
+    if (!(Math.abs(quatNorm(q) - 1) <= UNIT_TOLERANCE)) return false;
   }
   return true;
 }
