@@ -12,10 +12,10 @@ import type { Conventions } from '../text/conventions';
 import { parseFormList, type FormId } from '../text/forms';
 import { formatLink } from '../text/link';
 import { formatExact, parseNumber } from '../text/numbers';
-import { readRotationText, writeRotationText } from '../text/rotationText';
+import { ROTATION_KEYS, readRotationText, writeRotationText } from '../text/rotationText';
 import { copyText } from './clipboard';
 import { element } from './dom';
-import type { LinkExtension } from './share';
+import { readLinkParam, type LinkExtension } from './share';
 
 export interface Exercise {
   readonly target?: Quat;
@@ -35,13 +35,9 @@ export function createExerciseStore(initial: Exercise = NO_EXERCISE): Store<Exer
 }
 
 /** Target keys in links: target-q=, target-euler=, … (each read in the link's settings, like the rotation). */
-export const TARGET_KEYS: Readonly<Record<string, Parameters<typeof readRotationText>[0]>> = {
-  'target-q': 'quat',
-  'target-euler': 'euler',
-  'target-axisAngle': 'axisAngle',
-  'target-rotvec': 'rotvec',
-  'target-matrix': 'matrix',
-};
+export const TARGET_KEYS: Readonly<Record<string, FormId>> = Object.fromEntries(
+  Object.entries(ROTATION_KEYS).map(([key, id]) => [`target-${key}`, id]),
+);
 
 /** The tolerance in degrees: a number in (0, 180]. Throws RangeError naming `what`. */
 export function parseTolerance(text: string, what: string): number {
@@ -58,51 +54,30 @@ export function readExercise(params: ReadonlyMap<string, string>, conventions: C
   const problems: string[] = [];
   let next: Exercise = NO_EXERCISE;
   for (const [key, id] of Object.entries(TARGET_KEYS)) {
-    const value = params.get(key);
-    if (value === undefined) continue;
-    try {
-      next = { ...next, target: readRotationText(id, value, conventions, `The target ${key}=`).rotation };
-    } catch (error) {
-      if (!(error instanceof RangeError)) throw error;
-      problems.push(error.message);
-    }
+    readLinkParam(params, key, (v) => (next = { ...next, target: readRotationText(id, v, conventions, `The target ${key}=`).rotation }), problems);
   }
-  const tol = params.get('tol');
-  if (tol !== undefined) {
-    try {
-      next = { ...next, toleranceDeg: parseTolerance(tol, 'The tolerance tol=') };
-    } catch (error) {
-      if (!(error instanceof RangeError)) throw error;
-      problems.push(error.message);
-    }
-  }
-  const hide = params.get('hide');
-  if (hide !== undefined) {
-    try {
-      next = { ...next, hiddenForms: parseFormList(hide, 'hide=') };
-    } catch (error) {
-      if (!(error instanceof RangeError)) throw error;
-      problems.push(error.message);
-    }
-  }
+  readLinkParam(params, 'tol', (v) => (next = { ...next, toleranceDeg: parseTolerance(v, 'The tolerance tol=') }), problems);
+  readLinkParam(params, 'hide', (v) => (next = { ...next, hiddenForms: parseFormList(v, 'hide=') }), problems);
   next = { ...next, hideNumbers: params.has('exercise') };
   exercise.set(next);
   return problems;
+}
+
+/** An exercise's link parameters (only those that differ from no exercise), the target in `c`'s quaternion order. */
+function exerciseParams(e: Exercise, c: Conventions): (readonly [string, string])[] {
+  const out: (readonly [string, string])[] = [];
+  if (e.target) out.push(['target-q', writeRotationText('quat', e.target, c)]);
+  if (e.toleranceDeg !== DEFAULT_TOLERANCE_DEG) out.push(['tol', formatExact(e.toleranceDeg)]);
+  if (e.hideNumbers) out.push(['exercise', '']);
+  if (e.hiddenForms.length > 0) out.push(['hide', e.hiddenForms.join(',')]);
+  return out;
 }
 
 export function exerciseLinkExtension(exercise: Store<Exercise>, conventions: ConventionsStore): LinkExtension {
   return {
     keys: [...Object.keys(TARGET_KEYS), 'tol', 'exercise', 'hide'],
     read: (params, linkConventions) => readExercise(params, linkConventions, exercise),
-    write() {
-      const e = exercise.get();
-      const out: [string, string][] = [];
-      if (e.target) out.push(['target-q', writeRotationText('quat', e.target, conventions.get())]);
-      if (e.toleranceDeg !== DEFAULT_TOLERANCE_DEG) out.push(['tol', formatExact(e.toleranceDeg)]);
-      if (e.hideNumbers) out.push(['exercise', '']);
-      if (e.hiddenForms.length > 0) out.push(['hide', e.hiddenForms.join(',')]);
-      return out;
-    },
+    write: () => exerciseParams(exercise.get(), conventions.get()),
     listen: (listener) => exercise.listen(listener),
   };
 }
@@ -110,8 +85,8 @@ export function exerciseLinkExtension(exercise: Store<Exercise>, conventions: Co
 export interface ExerciseStatusOptions {
   /** Gets data-target-distance (degrees, full precision). */
   readonly viewRoot: HTMLElement;
-  /** Called each time the rotation comes within the tolerance (from outside it). */
-  readonly onMatch?: () => void;
+  /** Called each time the rotation comes within the tolerance (from outside it), with the distance in degrees. */
+  readonly onMatch?: (distanceDeg: number) => void;
   readonly announce?: (text: string) => void;
 }
 
@@ -129,6 +104,8 @@ export function connectExerciseStatus(
   root.replaceChildren(box);
   let wasMatched = false;
   let frame = 0;
+  /** The exercise whose target sentence is shown: it changes with the exercise, not with the rotation. */
+  let described: Exercise | undefined;
   const refresh = () => {
     frame = 0;
     const e = exercise.get();
@@ -140,14 +117,17 @@ export function connectExerciseStatus(
     }
     const degrees = (quatAngleBetween(store.get(), e.target) * 180) / Math.PI;
     viewRoot.dataset['targetDistance'] = formatExact(degrees);
-    target.textContent = e.hideNumbers
-      ? 'Turn the cube to match the ghost cube (the target).'
-      : `Target (the ghost cube): ${rotationInWords(e.target)}; q = (${e.target.map(formatExact).join(', ')}).`;
+    if (e !== described) {
+      described = e;
+      target.textContent = e.hideNumbers
+        ? 'Turn the cube to match the ghost cube (the target).'
+        : `Target (the ghost cube): ${rotationInWords(e.target)}; q = (${e.target.map(formatExact).join(', ')}).`;
+    }
     distance.textContent = `Distance to target: ${degrees.toFixed(1)}° (matched within ${formatExact(e.toleranceDeg)}°).`;
     const isMatched = degrees <= e.toleranceDeg;
     matched.textContent = isMatched ? 'Matched: this is the target rotation.' : '';
     if (isMatched && !wasMatched) {
-      onMatch?.();
+      onMatch?.(degrees);
       announce?.('Matched: this is the target rotation.');
     }
     wasMatched = isMatched;
@@ -206,14 +186,8 @@ export function connectExerciseLink(
       const url = new URL(location.href);
       // The query (?forms=…) stays: the student sees the forms the teacher chose.
       const c = conventions.get();
-      const current = exercise?.get();
-      url.hash = formatLink(start, c, [
-        ...extra(),
-        ['target-q', writeRotationText('quat', store.get(), c)],
-        ...(current && current.toleranceDeg !== DEFAULT_TOLERANCE_DEG ? [['tol', formatExact(current.toleranceDeg)] as const] : []),
-        ['exercise', ''],
-        ...(current && current.hiddenForms.length > 0 ? [['hide', current.hiddenForms.join(',')] as const] : []),
-      ]);
+      const posed: Exercise = { ...(exercise?.get() ?? NO_EXERCISE), target: store.get(), hideNumbers: true };
+      url.hash = formatLink(start, c, [...extra(), ...exerciseParams(posed, c)]);
       void copyText(url.href, 'The exercise link', parts, 'Exercise link copied: it asks for this rotation, starting from the start rotation.');
     },
     { signal: controller.signal },

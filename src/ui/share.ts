@@ -24,6 +24,26 @@ export interface LinkExtension {
   listen(listener: () => void): () => void;
 }
 
+/**
+ * Reads one link parameter, if the link has it: `read` takes its value and throws RangeError for a bad one, whose
+ * message goes to `problems` (the rest of the link still applies).
+ */
+export function readLinkParam(
+  params: ReadonlyMap<string, string>,
+  key: string,
+  read: (value: string) => void,
+  problems: string[],
+): void {
+  const value = params.get(key);
+  if (value === undefined) return;
+  try {
+    read(value);
+  } catch (error) {
+    if (!(error instanceof RangeError)) throw error;
+    problems.push(error.message);
+  }
+}
+
 export interface UrlStateOptions {
   /** Shows what in a link could not be read (plain text). */
   readonly notice: HTMLElement;

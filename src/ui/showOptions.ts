@@ -7,7 +7,7 @@
 import { createStore, type Store } from '../store';
 import { shorten } from '../text/numbers';
 import { element } from './dom';
-import type { LinkExtension } from './share';
+import { readLinkParam, type LinkExtension } from './share';
 
 export interface ShowOptions {
   readonly axis: boolean;
@@ -70,15 +70,9 @@ export function showLinkExtension(show: Store<ShowOptions>): LinkExtension {
   return {
     keys: ['show'],
     read(params) {
-      const value = params.get('show');
-      if (value === undefined) return [];
-      try {
-        show.set(parseShowList(value, 'The link’s show='));
-        return [];
-      } catch (error) {
-        if (!(error instanceof RangeError)) throw error;
-        return [error.message];
-      }
+      const problems: string[] = [];
+      readLinkParam(params, 'show', (v) => show.set(parseShowList(v, 'The link’s show=')), problems);
+      return problems;
     },
     write() {
       const s = show.get();
