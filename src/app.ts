@@ -4,7 +4,7 @@
  * <arcball-viewer> element. The panel is mounted first, so the converter works even where the cube cannot be drawn.
  */
 
-import { createHistory, type History } from './history';
+import type { History } from './history';
 import type { Quat } from './math';
 import { connectArcballControls } from './scene/arcballControls';
 import { rotationInWords } from './scene/rotationWords';
@@ -14,6 +14,7 @@ import { FORMS, type FormId } from './text/forms';
 import { connectAnnouncer, connectRotationAnnouncements } from './ui/announcer';
 import { connectCodeExport } from './ui/codeExport';
 import type { Exercise } from './ui/exercise';
+import { element } from './ui/dom';
 import { connectPanel } from './ui/panel';
 import type { ShowOptions } from './ui/showOptions';
 import { connectTeaching } from './ui/teaching';
@@ -46,10 +47,8 @@ export interface MountOptions {
   /** Where Reset goes (default: the identity). */
   readonly resetRotation?: () => Quat;
   /** Called each time the rotation comes within an exercise's tolerance of its target. */
-  readonly onTargetMatch?: () => void;
+  readonly onTargetMatch?: (distanceDeg: number) => void;
 }
-
-export { createHistory };
 
 export function mountArcball(stores: MountStores, options: MountOptions): () => void {
   const { rotation: store, conventions, history } = stores;
@@ -77,18 +76,11 @@ export function mountArcball(stores: MountStores, options: MountOptions): () => 
         ...(options.resetRotation ? { resetRotation: options.resetRotation } : {}),
       }),
     );
-    const turnRoot = document.createElement('div');
-    if (options.compact) {
-      // Folded like the forms: a course page's panel stays short.
-      const fold = document.createElement('details');
-      fold.className = 'rep-fold';
-      const summary = document.createElement('summary');
-      summary.textContent = 'Turn by';
-      fold.append(summary, turnRoot);
-      options.panelRoot.append(fold);
-    } else {
-      options.panelRoot.append(turnRoot);
-    }
+    const turnRoot = element('div');
+    // Folded like the forms in a compact panel: a course page's panel stays short.
+    options.panelRoot.append(
+      options.compact ? element('details', { class: 'rep-fold' }, element('summary', {}, 'Turn by'), turnRoot) : turnRoot,
+    );
     disposers.push(connectTurnForm(turnRoot, store, conventions, { readonly }));
     if (!options.compact && !stores.exercise.get().hideNumbers) {
       const codeRoot = document.createElement('div');

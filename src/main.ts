@@ -4,7 +4,8 @@
  */
 
 import './ui/styles.css';
-import { createHistory, mountArcball } from './app';
+import { mountArcball } from './app';
+import { createHistory } from './history';
 import { createConventionsStore, createRotationStore } from './store';
 import { parseFormList, type FormId } from './text/forms';
 import { connectConventionsMemory, localStorageIfAllowed } from './ui/conventionsMemory';

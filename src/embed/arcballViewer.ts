@@ -14,9 +14,9 @@
  * { quaternion, distanceDeg }, each time the rotation comes within the tolerance of the target.
  */
 
-import { createHistory, mountArcball } from '../app';
-import type { History } from '../history';
-import { IDENTITY_QUAT, parseEulerSequence, quatAngleBetween, type Quat } from '../math';
+import { mountArcball } from '../app';
+import { createHistory, type History } from '../history';
+import { IDENTITY_QUAT, parseEulerSequence, type Quat } from '../math';
 import { sharedRendererHolderCount } from '../scene/sharedRenderer';
 import { createConventionsStore, createRotationStore } from '../store';
 import { DEFAULT_CONVENTIONS, type Conventions } from '../text/conventions';
@@ -237,13 +237,8 @@ export class ArcballViewer extends HTMLElement {
         compact: this.hasAttribute('compact'),
         ...(forms ? { forms } : {}),
         resetRotation: () => this.#start,
-        onTargetMatch: () => {
-          const target = this.#exercise.get().target;
-          if (!target) return;
-          const detail: TargetMatchDetail = {
-            quaternion: [...this.#store.get()],
-            distanceDeg: (quatAngleBetween(this.#store.get(), target) * 180) / Math.PI,
-          };
+        onTargetMatch: (distanceDeg) => {
+          const detail: TargetMatchDetail = { quaternion: [...this.#store.get()], distanceDeg };
           this.dispatchEvent(new CustomEvent('targetmatch', { detail, bubbles: true, composed: true }));
         },
       },

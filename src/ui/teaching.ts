@@ -37,7 +37,8 @@ export interface TeachingOptions {
   readonly announce: (text: string) => void;
   /** Told when an animation starts and ends. */
   readonly onActivity?: (active: boolean) => void;
-  readonly onTargetMatch?: () => void;
+  /** Called each time the rotation comes within an exercise's tolerance of its target, with the distance. */
+  readonly onTargetMatch?: (distanceDeg: number) => void;
 }
 
 export function connectTeaching(
@@ -67,12 +68,13 @@ export function connectTeaching(
   overlays();
   disposers.push(show.listen(overlays), conventions.listen(overlays), exercise.listen(overlays));
 
+  // The exercise's status: under the tools, or (a cube alone) for screen readers only.
+  const exerciseRoot = element('div', { class: options.toolsRoot ? 'exercise-root' : 'visually-hidden' });
   if (options.toolsRoot) {
     const root = options.toolsRoot;
     const historyButtons = createHistoryButtons();
     const motion = createMotionControls();
     const showRoot = element('div', { class: 'show-root' });
-    const exerciseRoot = element('div', { class: 'exercise-root' });
     const buttons = element('div', { class: 'form-actions tools-buttons' });
     if (!options.readonly) buttons.append(historyButtons.undo, historyButtons.redo);
     buttons.append(motion.play, motion.steps);
@@ -84,24 +86,18 @@ export function connectTeaching(
         ...(options.onActivity ? { onActivity: options.onActivity } : {}),
       }),
       connectShowCheckboxes(showRoot, show),
-      connectExerciseStatus(exerciseRoot, rotation, exercise, {
-        viewRoot: options.viewRoot,
-        announce: options.announce,
-        ...(options.onTargetMatch ? { onMatch: options.onTargetMatch } : {}),
-      }),
       () => root.replaceChildren(),
     );
   } else {
-    const exerciseRoot = element('div', { class: 'visually-hidden' });
     options.viewRoot.append(exerciseRoot);
-    disposers.push(
-      connectExerciseStatus(exerciseRoot, rotation, exercise, {
-        viewRoot: options.viewRoot,
-        announce: options.announce,
-        ...(options.onTargetMatch ? { onMatch: options.onTargetMatch } : {}),
-      }),
-      () => exerciseRoot.remove(),
-    );
+    disposers.push(() => exerciseRoot.remove());
   }
+  disposers.push(
+    connectExerciseStatus(exerciseRoot, rotation, exercise, {
+      viewRoot: options.viewRoot,
+      announce: options.announce,
+      ...(options.onTargetMatch ? { onMatch: options.onTargetMatch } : {}),
+    }),
+  );
   return () => [...disposers].reverse().forEach((dispose) => dispose());
 }

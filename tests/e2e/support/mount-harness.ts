@@ -3,7 +3,8 @@
  * with its own stores, and the shared renderer's holder count.
  */
 
-import { createHistory, mountArcball } from '../../../src/app';
+import { mountArcball } from '../../../src/app';
+import { createHistory } from '../../../src/history';
 import { sharedRendererHolderCount } from '../../../src/scene/sharedRenderer';
 import { createConventionsStore, createRotationStore } from '../../../src/store';
 import { createExerciseStore } from '../../../src/ui/exercise';
