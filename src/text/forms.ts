@@ -93,7 +93,8 @@ export interface Form {
   notes(q: Quat, c: Conventions): FormNote[];
 }
 
-const unitSuffix = (c: Conventions): string => (c.units === 'deg' ? ' (°)' : ' (rad)');
+/** The angle unit after a field's label: " (°)" or " (rad)". */
+export const unitSuffix = (c: Conventions): string => (c.units === 'deg' ? ' (°)' : ' (rad)');
 const xyzFields = (prefix: string, what: string): Field[] =>
   (['x', 'y', 'z'] as const).map((axis) => ({ name: `${prefix}.${axis}`, label: `${what} ${axis}`, what: `${what} ${axis}` }));
 

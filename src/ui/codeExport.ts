@@ -6,7 +6,7 @@
 import type { ConventionsStore, RotationStore, Store } from '../store';
 import { CODE_TARGETS, rotationAsCode, type CodeTarget } from '../text/code';
 import { copyText } from './clipboard';
-import { element } from './dom';
+import { element, watchWindow } from './dom';
 
 export function connectCodeExport(
   root: HTMLElement,
@@ -40,15 +40,10 @@ export function connectCodeExport(
 
   let frame = 0;
   // Out of the window during a drag, the snippet waits for the drag to end (see PanelOptions.dragging).
-  let onScreen = true;
-  const visibility = new IntersectionObserver(([entry]) => {
-    onScreen = entry?.isIntersecting ?? true;
-    schedule();
-  });
-  visibility.observe(section);
+  const visibility = watchWindow([section], () => schedule());
   const refresh = () => {
     frame = 0;
-    if (!onScreen && dragging?.get()) return;
+    if (dragging?.get() && !visibility.inWindow(section)) return;
     const text = rotationAsCode(select.value as CodeTarget, store.get(), conventions.get());
     if (code.textContent !== text) code.textContent = text;
   };

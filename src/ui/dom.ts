@@ -10,3 +10,26 @@ export function element<K extends keyof HTMLElementTagNameMap>(
   el.append(...children);
   return el;
 }
+
+export interface WindowWatch {
+  /** Whether any of `el` is in the window; true until the observer first says otherwise. */
+  inWindow(el: Element): boolean;
+  disconnect(): void;
+}
+
+/**
+ * Watches which of `elements` are in the window (IntersectionObserver) and calls `onChange` after each change. During a
+ * drag the panel and the code snippet refresh only what is in the window; the rest waits until the drag ends.
+ */
+export function watchWindow(elements: readonly Element[], onChange: () => void): WindowWatch {
+  const outside = new Set<Element>();
+  const observer = new IntersectionObserver((entries) => {
+    for (const entry of entries) {
+      if (entry.isIntersecting) outside.delete(entry.target);
+      else outside.add(entry.target);
+    }
+    onChange();
+  });
+  for (const el of elements) observer.observe(el);
+  return { inWindow: (el) => !outside.has(el), disconnect: () => observer.disconnect() };
+}

@@ -12,7 +12,7 @@ import { FORMS, FormInputError, readText, showText, type Form, type FormId, type
 import { findNumbers } from '../text/numbers';
 import { exactValues } from '../text/rotationText';
 import { copyText } from './clipboard';
-import { element } from './dom';
+import { element, watchWindow } from './dom';
 
 export interface PanelOptions {
   /** Read-only fields and no Apply or Reset (for ?readonly and the element's readonly). */
@@ -53,8 +53,6 @@ interface FormView {
   shownFor: Quat | undefined;
   /** The conventions they were last set in. */
   shownIn: Conventions | undefined;
-  /** Whether any of it is in the window (IntersectionObserver). */
-  onScreen: boolean;
   /** The rotation the status message is about; the message goes when the rotation changes. */
   statusFor: Quat | undefined;
 }
@@ -181,7 +179,6 @@ export function connectPanel(
       dirty: false,
       shownFor: undefined,
       shownIn: undefined,
-      onScreen: true,
       statusFor: undefined,
     };
     copy.addEventListener(
@@ -321,19 +318,12 @@ export function connectPanel(
       relayout = false;
     }
     const dragging = options.dragging?.get() ?? false;
-    for (const view of views) if (view.onScreen || !dragging) showValues(view, q, c);
+    for (const view of views) if (!dragging || visibility.inWindow(view.element)) showValues(view, q, c);
   };
   const scheduleRefresh = () => {
     if (frame === 0) frame = requestAnimationFrame(refresh);
   };
-  const visibility = new IntersectionObserver((entries) => {
-    for (const entry of entries) {
-      const view = views.find((v) => v.element === entry.target);
-      if (view) view.onScreen = entry.isIntersecting;
-    }
-    scheduleRefresh();
-  });
-  for (const view of views) visibility.observe(view.element);
+  const visibility = watchWindow(views.map((v) => v.element), scheduleRefresh);
 
   // --- Changing -------------------------------------------------------------------------------------------
   const commit = (view: FormView, result: { rotation: Quat; note?: string }) => {

@@ -7,6 +7,7 @@
 import { axisAngleToQuat, quatConjugate, quatMultiply, type Quat, type Vec3 } from '../math';
 import type { ConventionsStore, RotationStore } from '../store';
 import { toRadians } from '../text/conventions';
+import { unitSuffix } from '../text/forms';
 import { parseNumber } from '../text/numbers';
 import { element } from './dom';
 
@@ -63,7 +64,7 @@ export function connectTurnForm(
     for (const sign of [1, -1] as const) {
       const button = element('button', { type: 'button', class: 'secondary' }, `${sign > 0 ? '+' : '−'}90° ${axis}`);
       button.setAttribute('aria-label', `${sign > 0 ? 'Plus' : 'Minus'} 90° about ${axis}`);
-      button.addEventListener('click', () => turn(AXES[axis], sign * (Math.PI / 2)), { signal });
+      button.addEventListener('click', () => turn(axisAngleToQuat(AXES[axis], sign * (Math.PI / 2))), { signal });
       quick.append(button);
     }
   }
@@ -89,7 +90,7 @@ export function connectTurnForm(
   const frame = (): TurnFrame => (form.querySelector<HTMLInputElement>('input[name="turn.frame"]:checked')?.value as TurnFrame) ?? 'world';
   const showTyped = () => typed.forEach((t) => (t.field.disabled = axisSelect.value !== 'typed'));
   const showAngleUnit = () => {
-    angle.row.querySelector('.field-label')!.textContent = `Turn angle${conventions.get().units === 'deg' ? ' (°)' : ' (rad)'}`;
+    angle.row.querySelector('.field-label')!.textContent = `Turn angle${unitSuffix(conventions.get())}`;
   };
   const fail = (message: string, fields: HTMLInputElement[]) => {
     alert.textContent = message;
@@ -104,12 +105,15 @@ export function connectTurnForm(
       }
     }
   };
-  const clear = () => fail('', []);
-  const turn = (axis: Vec3, angleRad: number) => {
+  const clear = () => {
+    fail('', []);
+    alert.hidden = true;
+  };
+  /** q ← Δ ⊗ q about the world axes, q ⊗ Δ about the cube's own. */
+  const turn = (delta: Quat) => {
     if (readonly) return;
     clear();
-    alert.hidden = true;
-    store.set(composeTurn(store.get(), axisAngleToQuat(axis, angleRad), frame()));
+    store.set(composeTurn(store.get(), delta, frame()));
   };
 
   form.addEventListener(
@@ -139,13 +143,14 @@ export function connectTurnForm(
       } else {
         axis = AXES[which];
       }
+      let delta: Quat;
       try {
-        axisAngleToQuat(axis, angleRad);
+        delta = axisAngleToQuat(axis, angleRad);
       } catch (error) {
         if (!(error instanceof RangeError)) throw error;
         return fail(error.message, typed.map((t) => t.field));
       }
-      turn(axis, angleRad);
+      turn(delta);
     },
     { signal },
   );
