@@ -89,6 +89,17 @@ export function describeEulerSequence(sequence: EulerSequence): EulerSequenceDes
   return eulerParameters(sequence).description;
 }
 
+/**
+ * The same rotation's sequence in the other frame: the letters reversed and their case swapped, the angles taken in
+ * reverse order. Extrinsic 'abc' [α, β, γ] is intrinsic 'CBA' [γ, β, α], and the other way round: 'xyz' [a, b, c] =
+ * 'ZYX' [c, b, a], 'ZXZ' [a, b, c] = 'zxz' [c, b, a]. Throws RangeError for anything that is not one of the 24.
+ */
+export function counterpartSequence(sequence: EulerSequence): EulerSequence {
+  const { intrinsic } = describeEulerSequence(sequence);
+  const reversed = [...sequence].reverse().join('');
+  return (intrinsic ? reversed.toLowerCase() : reversed.toUpperCase()) as EulerSequence;
+}
+
 /** `text` as an EulerSequence, exactly as written (no trimming, no case folding); RangeError naming the forms otherwise. */
 export function parseEulerSequence(text: string): EulerSequence {
   return eulerParameters(text as EulerSequence).sequence;

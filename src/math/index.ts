@@ -22,6 +22,7 @@ export {
 } from './euler';
 export {
   EULER_SEQUENCES,
+  counterpartSequence,
   describeEulerSequence,
   parseEulerSequence,
   type Axis,

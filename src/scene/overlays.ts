@@ -11,6 +11,7 @@
 
 import { Color } from 'three';
 import {
+  counterpartSequence,
   describeEulerSequence,
   eulerStages,
   quatToAxisAngle,
@@ -295,8 +296,7 @@ function letterOf(axis: Vec3, frame: Mat3 | undefined): number {
 
 /** The intrinsic sequence that is the same rotation: 'ABC' itself, or for an extrinsic 'abc', 'CBA' (angles reversed). */
 export function intrinsicSequence(sequence: EulerSequence): EulerSequence {
-  if (describeEulerSequence(sequence).intrinsic) return sequence;
-  return [...sequence].reverse().join('').toUpperCase() as EulerSequence;
+  return describeEulerSequence(sequence).intrinsic ? sequence : counterpartSequence(sequence);
 }
 
 /** The planes of the three rings (world unit normals, outer, middle, inner), for a drawn rotation. */

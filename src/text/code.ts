@@ -4,7 +4,7 @@
  * it; otherwise its quaternion or matrix. Every snippet runs as it is.
  */
 
-import { describeEulerSequence, quatToEulerSequence, quatToMatrix, type EulerSequence, type Quat, type Vec3 } from '../math';
+import { counterpartSequence, describeEulerSequence, quatToEulerSequence, quatToMatrix, type EulerSequence, type Quat, type Vec3 } from '../math';
 import { fromRadians, type Conventions } from './conventions';
 import { eulerAngleNames, eulerEquation } from './eulerForm';
 import { formatExact } from './numbers';
@@ -44,8 +44,7 @@ function intrinsicTaitBryan({ sequence, anglesRad }: Rotation): { order: string;
   if (proper) return undefined;
   const byAxis = [0, 0, 0];
   axes.forEach((axis, i) => (byAxis[axis] = anglesRad[i]!));
-  const upper = sequence.toUpperCase();
-  return { order: intrinsic ? upper : [...upper].reverse().join(''), byAxis: byAxis as unknown as Vec3 };
+  return { order: intrinsic ? sequence : counterpartSequence(sequence), byAxis: byAxis as unknown as Vec3 };
 }
 
 function anglesComment({ sequence, anglesRad, c }: Rotation, lead: string): string {

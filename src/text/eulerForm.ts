@@ -7,6 +7,7 @@
 
 import {
   EULER_SEQUENCES,
+  counterpartSequence,
   describeEulerSequence,
   eulerSequenceToQuat,
   gimbalLockCombination,
@@ -66,12 +67,11 @@ export function describeSequenceInWords(sequence: EulerSequence): string {
   const { intrinsic } = describeEulerSequence(sequence);
   const names = eulerAngleNames(sequence);
   const axes = eulerAxisNames(sequence);
-  const counterpart = [...sequence].reverse().join('');
-  const swapped = intrinsic ? counterpart.toLowerCase() : counterpart.toUpperCase();
+  const counterpart = counterpartSequence(sequence);
   const what =
     KNOWN_USES[sequence] ??
     `${names[0]} about ${axes[0]}, then ${names[1]} about ${axes[1]}, then ${names[2]} about ${axes[2]}`;
-  return `${sequence} ${intrinsic ? 'intrinsic' : 'extrinsic'}: ${what}; the same as ${swapped} ${intrinsic ? 'extrinsic' : 'intrinsic'} with the angles reversed`;
+  return `${sequence} ${intrinsic ? 'intrinsic' : 'extrinsic'}: ${what}; the same as ${counterpart} ${intrinsic ? 'extrinsic' : 'intrinsic'} with the angles reversed`;
 }
 
 function fields(c: Conventions): Field[] {

@@ -11,6 +11,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import {
   EULER_SEQUENCES,
   GIMBAL_LOCK_COS,
+  counterpartSequence,
   describeEulerSequence,
   eulerSequenceToMatrix,
   eulerSequenceToQuat,
@@ -211,6 +212,28 @@ describe('EULER_SEQUENCES, describeEulerSequence, parseEulerSequence', () => {
       expect(call).toThrow(RangeError);
       expect(call).toThrow(/"xyy" is not an Euler sequence/);
     }
+  });
+});
+
+describe('counterpartSequence: the same rotation in the other frame, angles reversed', () => {
+  it.each<[EulerSequence, EulerSequence]>([
+    ['xyz', 'ZYX'], ['ZYX', 'xyz'], ['zxy', 'YXZ'], ['XZY', 'yzx'], ['zxz', 'ZXZ'], ['YXY', 'yxy'],
+  ])("'%s' → '%s'", (sequence, counterpart) => {
+    expect(counterpartSequence(sequence)).toBe(counterpart);
+  });
+
+  it.each(EULER_SEQUENCES)("'%s' [a, b, c] is its counterpart [c, b, a], and the counterpart's counterpart is itself", (sequence) => {
+    const other = counterpartSequence(sequence);
+    expect(EULER_SEQUENCES).toContain(other);
+    expect(describeEulerSequence(other).intrinsic).toBe(!describeEulerSequence(sequence).intrinsic);
+    expect(counterpartSequence(other)).toBe(sequence);
+    const m = eulerSequenceToMatrix([0.3, -1.1, 2.5], sequence);
+    expect(maxEntryError(m, eulerSequenceToMatrix([2.5, -1.1, 0.3], other))).toBeLessThanOrEqual(1e-15);
+  });
+
+  it('rejects a wrong sequence with the same RangeError as the others', () => {
+    expect(() => counterpartSequence('xyy' as EulerSequence)).toThrow(RangeError);
+    expect(() => counterpartSequence('xyy' as EulerSequence)).toThrow(/"xyy" is not an Euler sequence/);
   });
 });
 
