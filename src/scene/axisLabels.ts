@@ -47,7 +47,7 @@ function overlaps(a: Box, b: Box): boolean {
 }
 
 /** The letters' font size, CSS px, in a view of this size. */
-export function letterFontPx(width: number, height: number): number {
+function letterFontPx(width: number, height: number): number {
   return Math.min(MAX_LETTER_PX, Math.max(MIN_LETTER_PX, (Math.min(width, height) / 2) * 0.06));
 }
 
@@ -131,7 +131,7 @@ function place(el: HTMLElement, left: number, top: number): void {
 }
 
 /** Where the cube's own letters sit: this far out along each of its axes (the arrow tips are at 0.95). */
-export const BODY_LETTER_REACH = 1.1;
+const BODY_LETTER_REACH = 1.1;
 /** Darker than the axes' colours, for text on the light view (contrast ≥ 4.5 on white). */
 const BODY_LETTER_COLORS = ['#b3261e', '#1d7a2c', '#2450c0'] as const;
 

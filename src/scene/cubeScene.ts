@@ -256,7 +256,7 @@ function pushDashes(positions: number[], colors: number[], a: readonly number[],
 }
 
 /** The target's ghost: this much larger than the cube, so that a match shows as an even shell around it. */
-export const GHOST_SCALE = 1.08;
+const GHOST_SCALE = 1.08;
 const GHOST_EDGE_COLOR = 0x6a6a6a;
 const GHOST_OPACITY = 0.3;
 
