@@ -11,6 +11,26 @@ export function element<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
+/**
+ * A radio group: a fieldset whose legend names it and one labelled radio per [value, label]; the one whose value is
+ * `checked` starts checked.
+ */
+export function radioGroup(
+  name: string,
+  legend: string,
+  options: readonly (readonly [value: string, label: string])[],
+  checked?: string,
+): HTMLFieldSetElement {
+  return element(
+    'fieldset',
+    { class: 'setting setting-radio' },
+    element('legend', { class: 'setting-legend' }, legend),
+    ...options.map(([value, label]) =>
+      element('label', {}, element('input', { type: 'radio', name, value, ...(value === checked ? { checked: '' } : {}) }), ` ${label}`),
+    ),
+  );
+}
+
 export interface WindowWatch {
   /** Whether any of `el` is in the window; true until the observer first says otherwise. */
   inWindow(el: Element): boolean;

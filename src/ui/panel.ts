@@ -12,7 +12,7 @@ import { FORMS, FormInputError, readText, showText, type Form, type FormId, type
 import { findNumbers } from '../text/numbers';
 import { exactValues } from '../text/rotationText';
 import { copyText } from './clipboard';
-import { element, watchWindow } from './dom';
+import { element, radioGroup, watchWindow } from './dom';
 
 export interface PanelOptions {
   /** Read-only fields and no Apply or Reset (for ?readonly and the element's readonly). */
@@ -65,13 +65,10 @@ function settingControl(setting: Setting, idPrefix: string): HTMLElement {
     for (const option of setting.options) select.append(element('option', { value: String(option.value) }, option.label));
     return element('label', { class: 'setting' }, element('span', { class: 'setting-legend' }, setting.legend), select);
   }
-  return element(
-    'fieldset',
-    { class: 'setting setting-radio' },
-    element('legend', { class: 'setting-legend' }, setting.legend),
-    ...setting.options.map((option) =>
-      element('label', {}, element('input', { type: 'radio', name: setting.name, value: String(option.value) }), ` ${option.label}`),
-    ),
+  return radioGroup(
+    setting.name,
+    setting.legend,
+    setting.options.map((option) => [String(option.value), option.label] as const),
   );
 }
 

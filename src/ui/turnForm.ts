@@ -9,7 +9,7 @@ import type { ConventionsStore, RotationStore } from '../store';
 import { toRadians } from '../text/conventions';
 import { unitSuffix } from '../text/forms';
 import { parseNumber } from '../text/numbers';
-import { element } from './dom';
+import { element, radioGroup } from './dom';
 
 export type TurnFrame = 'world' | 'body';
 
@@ -44,18 +44,14 @@ export function connectTurnForm(
   );
   const typed = (['x', 'y', 'z'] as const).map((c) => input(`turn.${c}`, `Axis ${c}`, c === 'z' ? '1' : '0'));
   const angle = input('turn.angle', 'Turn angle', '90');
-  const frameChoice = element(
-    'fieldset',
-    { class: 'setting setting-radio' },
-    element('legend', { class: 'setting-legend' }, 'About'),
-    ...(['world', 'body'] as const).map((frame) =>
-      element(
-        'label',
-        {},
-        element('input', { type: 'radio', name: 'turn.frame', value: frame, ...(frame === 'world' ? { checked: '' } : {}) }),
-        frame === 'world' ? ' the fixed world axes' : ' the cube’s own axes',
-      ),
-    ),
+  const frameChoice = radioGroup(
+    'turn.frame',
+    'About',
+    [
+      ['world', 'the fixed world axes'],
+      ['body', 'the cube’s own axes'],
+    ],
+    'world',
   );
   const alert = element('div', { role: 'alert', class: 'form-error', id: `turn-error-${Math.random().toString(36).slice(2)}` });
   alert.hidden = true;

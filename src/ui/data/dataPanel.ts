@@ -30,7 +30,7 @@ import { EULER_SEQUENCES, type EulerSequence } from '../../math';
 import type { ConventionsStore } from '../../store';
 import type { AngleUnit, MatrixMeaning } from '../../text/conventions';
 import { describeSequenceInWords } from '../../text/eulerForm';
-import { element } from '../dom';
+import { element, radioGroup } from '../dom';
 
 export interface LoadedData {
   readonly message: LoadedMessage;
@@ -82,15 +82,15 @@ function labelled(legend: string, control: HTMLElement, extraClass = ''): HTMLLa
   return element('label', { class: `setting ${extraClass}`.trim() }, element('span', { class: 'setting-legend' }, legend), control);
 }
 
+/** The radios of a group built by radioGroup, in the order of its options. */
+const radiosOf = (fieldset: HTMLFieldSetElement): HTMLInputElement[] => [...fieldset.querySelectorAll<HTMLInputElement>('input[type="radio"]')];
+
 function unitRadios(name: string): { fieldset: HTMLFieldSetElement; get(): AngleUnit; set(u: AngleUnit): void; radios: HTMLInputElement[] } {
-  const radios = (['deg', 'rad'] as const).map((u) => element('input', { type: 'radio', name, value: u }));
-  const fieldset = element(
-    'fieldset',
-    { class: 'setting setting-radio' },
-    element('legend', { class: 'setting-legend' }, 'Angle unit'),
-    element('label', {}, radios[0]!, ' degrees'),
-    element('label', {}, radios[1]!, ' radians'),
-  );
+  const fieldset = radioGroup(name, 'Angle unit', [
+    ['deg', 'degrees'],
+    ['rad', 'radians'],
+  ]);
+  const radios = radiosOf(fieldset);
   return {
     fieldset,
     radios,
@@ -122,15 +122,16 @@ export function connectDataPanel(
   const file = element('input', { type: 'file', name: 'data.file', accept: '.csv,.tsv,.txt,.dat,text/csv,text/plain,text/tab-separated-values' });
   const text = element('textarea', { name: 'data.text', rows: '4', spellcheck: 'false', autocomplete: 'off' });
   const loadButton = element('button', { type: 'button' }, 'Load');
-  const refusedRadios = (['skip', 'stop'] as const).map((mode) => element('input', { type: 'radio', name: 'data.refused', value: mode }));
-  refusedRadios[0]!.checked = true;
-  const refusedChoice = element(
-    'fieldset',
-    { class: 'setting setting-radio' },
-    element('legend', { class: 'setting-legend' }, 'Rows that cannot be read'),
-    element('label', {}, refusedRadios[0]!, ' skip them (each is listed)'),
-    element('label', {}, refusedRadios[1]!, ' stop reading at the first'),
+  const refusedChoice = radioGroup(
+    'data.refused',
+    'Rows that cannot be read',
+    [
+      ['skip', 'skip them (each is listed)'],
+      ['stop', 'stop reading at the first'],
+    ],
+    'skip',
   );
+  const refusedRadios = radiosOf(refusedChoice);
   const mode = (): RefusalMode => (refusedRadios[1]!.checked ? 'stop' : 'skip');
 
   const form = select('data.form', DATA_FORMS.map((f) => [f, FORM_LABELS[f]] as const));

@@ -6,7 +6,7 @@
 
 import { createStore, type Store } from '../../store';
 import { shorten } from '../../text/numbers';
-import type { LinkExtension } from '../share';
+import { readLinkParam, type LinkExtension } from '../share';
 
 export interface RowLink {
   /** The row the timeline shows while it is active (the store holds that row's rotation), else null. */
@@ -37,15 +37,9 @@ export function rowLinkExtension(link: RowLink): LinkExtension {
   return {
     keys: ['row'],
     read(params) {
-      const value = params.get('row');
-      if (value === undefined) return [];
-      try {
-        link.requested.set(parseRow(value, 'The link’s row='));
-        return [];
-      } catch (error) {
-        if (!(error instanceof RangeError)) throw error;
-        return [error.message];
-      }
+      const problems: string[] = [];
+      readLinkParam(params, 'row', (v) => link.requested.set(parseRow(v, 'The link’s row=')), problems);
+      return problems;
     },
     write() {
       const row = link.shown.get() ?? link.requested.get();
