@@ -85,7 +85,8 @@ function fields(c: Conventions): Field[] {
   }));
 }
 
-function angleText(angleRad: number, c: Conventions): string {
+/** An angle as the panel shows it, with its unit: "20°" or "0.349066 rad". */
+export function angleText(angleRad: number, c: Conventions): string {
   return `${formatDisplay(fromRadians(angleRad, c.units))}${c.units === 'deg' ? '°' : ' rad'}`;
 }
 

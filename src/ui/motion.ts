@@ -8,9 +8,7 @@
 
 import { eulerStageAt, eulerStages, quatSlerp, quatToAxisAngle, quatToEulerSequence, IDENTITY_QUAT, type EulerStages, type Quat, type Vec3 } from '../math';
 import type { ConventionsStore, RotationStore } from '../store';
-import { fromRadians } from '../text/conventions';
-import { eulerAngleNames, eulerAxisNames } from '../text/eulerForm';
-import { formatDisplay } from '../text/numbers';
+import { angleText, eulerAngleNames, eulerAxisNames } from '../text/eulerForm';
 import { element } from './dom';
 
 /** What an animation draws instead of the store's rotation (implemented by the cube view). */
@@ -169,9 +167,8 @@ export function connectMotion(
     const turn = s.stages.turns[k]!;
     const names = eulerAngleNames(c.eulerSequence);
     const axes = eulerAxisNames(c.eulerSequence);
-    const angle = `${formatDisplay(fromRadians(turn.angleRad, c.units))}${c.units === 'deg' ? '°' : ' rad'}`;
     const frame = turn.frame === 'world' ? 'fixed axis' : 'the cube’s turned axis';
-    return `Step ${s.stage} of 3: ${names[k]} = ${angle} about ${axes[k]} (${frame})${s.stage === 3 ? ': this is the rotation.' : '.'}`;
+    return `Step ${s.stage} of 3: ${names[k]} = ${angleText(turn.angleRad, c)} about ${axes[k]} (${frame})${s.stage === 3 ? ': this is the rotation.' : '.'}`;
   };
   const showStage = (animating: boolean) => {
     if (!stepping) return;
