@@ -108,6 +108,34 @@ const MEANING_OPTIONS = [
   ['passive', 'Passive: the DCM Rᵀ (frame transformation)'],
 ] as const;
 
+/** A form and its conventions, named `${prefix}.…`: the file's columns (data) or the output (convert). */
+function rotationChoice(prefix: 'data' | 'convert') {
+  const form = select(`${prefix}.form`, DATA_FORMS.map((f) => [f, FORM_LABELS[f]] as const));
+  const sequence = select(`${prefix}.sequence`, SEQUENCE_OPTIONS);
+  const units = unitRadios(`${prefix}.units`);
+  const meaning = select(`${prefix}.matrixMeaning`, MEANING_OPTIONS);
+  const sequenceLabel = labelled('Euler sequence', sequence);
+  const meaningLabel = labelled('Matrix meaning', meaning);
+  return {
+    form,
+    sequence,
+    units,
+    meaning,
+    elements: [labelled('Form', form), sequenceLabel, units.fieldset, meaningLabel],
+    set(c: { readonly sequence: EulerSequence; readonly units: AngleUnit; readonly matrixMeaning: MatrixMeaning }) {
+      sequence.value = c.sequence;
+      units.set(c.units);
+      meaning.value = c.matrixMeaning;
+    },
+    /** Shows only the conventions `f` has. */
+    showFor(f: DataForm) {
+      sequenceLabel.hidden = !usesSequence(f);
+      units.fieldset.hidden = !usesUnits(f);
+      meaningLabel.hidden = f !== 'matrix';
+    },
+  };
+}
+
 export function connectDataPanel(
   root: HTMLElement,
   client: DataClient,
@@ -134,23 +162,16 @@ export function connectDataPanel(
   const refusedRadios = radiosOf(refusedChoice);
   const mode = (): RefusalMode => (refusedRadios[1]!.checked ? 'stop' : 'skip');
 
-  const form = select('data.form', DATA_FORMS.map((f) => [f, FORM_LABELS[f]] as const));
-  const sequence = select('data.sequence', SEQUENCE_OPTIONS);
-  const units = unitRadios('data.units');
-  const meaning = select('data.matrixMeaning', MEANING_OPTIONS);
+  const columns = rotationChoice('data');
+  const { form, sequence, units, meaning } = columns;
   const time = select('data.time', [['none', 'none']]);
-  const sequenceLabel = labelled('Euler sequence', sequence);
-  const meaningLabel = labelled('Matrix meaning', meaning);
   const columnsBox = element('div', { class: 'data-column-choice' });
   const guessNotes = element('ul', { class: 'note data-guess' });
   const columnsGroup = element(
     'div',
     { class: 'data-columns', role: 'group', 'aria-label': 'Columns' },
     element('h3', {}, 'What the columns are'),
-    labelled('Form', form),
-    sequenceLabel,
-    units.fieldset,
-    meaningLabel,
+    ...columns.elements,
     labelled('Time column', time),
     element('p', { class: 'setting-legend' }, 'The column of each component, in the form’s order:'),
     columnsBox,
@@ -172,18 +193,14 @@ export function connectDataPanel(
   const refusedBox = element('div', {}, refusedIntro, refusedList);
   refusedBox.hidden = true;
 
-  const outForm = select('convert.form', DATA_FORMS.map((f) => [f, FORM_LABELS[f]] as const));
-  const outSequence = select('convert.sequence', SEQUENCE_OPTIONS);
-  const outUnits = unitRadios('convert.units');
-  const outMeaning = select('convert.matrixMeaning', MEANING_OPTIONS);
+  const output = rotationChoice('convert');
+  const { form: outForm, sequence: outSequence, units: outUnits, meaning: outMeaning } = output;
   const outSigns = select('convert.signs', [
     ['asRead', 'as stored (as read for a file of quaternions, w ≥ 0 otherwise)'],
     ['positive', 'w ≥ 0 (as the panel shows)'],
     ['continuous', 'continuous: no sign flips between rows'],
   ]);
   const unwrap = element('input', { type: 'checkbox', name: 'convert.unwrap' });
-  const outSequenceLabel = labelled('Euler sequence', outSequence);
-  const outMeaningLabel = labelled('Matrix meaning', outMeaning);
   const outSignsLabel = labelled('Quaternion signs', outSigns);
   const unwrapLabel = element('label', { class: 'setting setting-check' }, unwrap, ' Unwrap the angles (no jumps from 180° to −180°)');
   const download = element('button', { type: 'button' }, 'Download CSV');
@@ -192,10 +209,7 @@ export function connectDataPanel(
     'div',
     { class: 'data-convert', role: 'group', 'aria-label': 'Convert' },
     element('h3', {}, 'Convert every row'),
-    labelled('Form', outForm),
-    outSequenceLabel,
-    outUnits.fieldset,
-    outMeaningLabel,
+    ...output.elements,
     outSignsLabel,
     unwrapLabel,
     element('div', { class: 'form-actions' }, download),
@@ -226,13 +240,10 @@ export function connectDataPanel(
 
   // --- State ----------------------------------------------------------------------------------------------
   const initial = conventions.get();
-  sequence.value = initial.eulerSequence;
-  units.set(initial.units);
-  meaning.value = initial.matrixMeaning;
+  const initialChoice = { sequence: initial.eulerSequence, units: initial.units, matrixMeaning: initial.matrixMeaning };
+  columns.set(initialChoice);
   outForm.value = 'euler';
-  outSequence.value = initial.eulerSequence;
-  outUnits.set(initial.units);
-  outMeaning.value = initial.matrixMeaning;
+  output.set(initialChoice);
 
   let source: { data: Blob | string; name: string } | null = null;
   let layout: TableLayout | null = null;
@@ -291,19 +302,15 @@ export function connectDataPanel(
   /** Shows `spec` in the column controls. */
   const showSpec = (s: ColumnSpec) => {
     form.value = s.form;
-    sequence.value = s.sequence;
-    units.set(s.units);
-    meaning.value = s.matrixMeaning;
-    sequenceLabel.hidden = !usesSequence(s.form);
-    units.fieldset.hidden = !usesUnits(s.form);
-    meaningLabel.hidden = s.form !== 'matrix';
+    columns.set(s);
+    columns.showFor(s.form);
     const count = layout?.columnCount ?? 0;
+    const options = columnOptions();
     time.replaceChildren(
       element('option', { value: 'none' }, 'none'),
-      ...columnOptions().map(([value, label]) => element('option', { value: String(Number(value) + 1) }, label)),
+      ...options.map(([value, label]) => element('option', { value: String(Number(value) + 1) }, label)),
     );
     time.value = s.timeColumn === null ? 'none' : String(s.timeColumn + 1);
-    const options = columnOptions();
     columnsBox.replaceChildren(
       ...COMPONENTS[s.form].map(([key, label], i) => {
         const control = select(`data.column.${key}`, options);
@@ -448,9 +455,7 @@ export function connectDataPanel(
   // --- Converting -----------------------------------------------------------------------------------------
   const showOutputChoices = () => {
     const f = outForm.value as DataForm;
-    outSequenceLabel.hidden = !usesSequence(f);
-    outUnits.fieldset.hidden = !usesUnits(f);
-    outMeaningLabel.hidden = f !== 'matrix';
+    output.showFor(f);
     outSignsLabel.hidden = !isQuaternion(f);
     unwrapLabel.hidden = f !== 'euler';
   };
